@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.24)
+project(scpack VERSION 0.1.0 LANGUAGES CXX)
+
+# Tests and benchmarks are off for consumers; the README's commands switch them on.
+option(SCPACK_ENABLE_TESTS "Build the Catch2 test suite" OFF)
+option(SCPACK_ENABLE_TOOLS "Build sc_jam" ON)
+option(SCPACK_ENABLE_BENCHMARKS "Build the benchmark drivers" OFF)
+option(SCPACK_ENABLE_THRUST_OMP "Build the Thrust backend on Thrust's OpenMP device system" OFF)
+option(SCPACK_ENABLE_CUDA "Build the Thrust backend on CUDA (needs nvcc)" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# --- the header-only core and the OpenMP backend -------------------------------------------
+include(GNUInstallDirs)
+add_library(scpack_core INTERFACE)
+add_library(scpack::core ALIAS scpack_core)
+target_compile_features(scpack_core INTERFACE cxx_std_20)
+target_include_directories(scpack_core INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/backends>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+add_library(scpack INTERFACE)
+add_library(scpack::scpack ALIAS scpack)
+target_link_libraries(scpack INTERFACE scpack_core OpenMP::OpenMP_CXX)
+set_target_properties(scpack_core PROPERTIES EXPORT_NAME core)
+set_target_properties(scpack PROPERTIES EXPORT_NAME scpack)
+
+# --- Thrust backend (CCCL from the CUDA toolkit) ----------------------------------------------
+if(SCPACK_ENABLE_THRUST_OMP OR SCPACK_ENABLE_CUDA)
+  include(cmake/scpack_thrust.cmake)
+endif()
+
+if(SCPACK_ENABLE_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(SCPACK_ENABLE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SCPACK_ENABLE_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+# --- install: headers, sc_jam, and a CMake package for find_package(scpack) ----------------
+install(DIRECTORY include/scpack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY backends/scpack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS scpack_core scpack EXPORT scpackTargets)
+install(EXPORT scpackTargets NAMESPACE scpack:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scpack)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/scpackConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/scpackConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scpack)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/scpackConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/scpackConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/scpackConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scpack)

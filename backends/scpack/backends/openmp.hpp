@@ -1,0 +1,90 @@
+#pragma once
+// OpenMP backend: host memory, `#pragma omp parallel for` launches.
+//
+// The reference implementation of the Backend interface that Minimizer uses. Reductions are
+// deterministic whatever the thread count: the index range is cut into fixed chunks, each
+// chunk is reduced in order, and the chunk results are combined in order on one thread.
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace scpack::backends
+{
+
+class OpenMP
+{
+  public:
+    template <class T> using vector = std::vector<T>;
+
+    // threads <= 0: OpenMP's default (OMP_NUM_THREADS or the core count)
+    explicit OpenMP(int threads = 0) : threads_(threads > 0 ? threads : omp_get_max_threads()) {}
+
+    static std::string name() { return "omp"; }
+    std::string device() const { return "cpu (" + std::to_string(threads_) + " OpenMP threads)"; }
+    int threads() const { return threads_; }
+
+    template <class T> static T* data(vector<T>& v) { return v.data(); }
+    template <class T> static T const* data(vector<T> const& v) { return v.data(); }
+    template <class T> static std::size_t size(vector<T> const& v) { return v.size(); }
+    template <class T> static void resize(vector<T>& v, std::size_t n) { v.resize(n); }
+    template <class T> static void upload(std::vector<T> const& src, vector<T>& dst) { dst = src; }
+    template <class T> static void download(vector<T> const& src, std::vector<T>& dst) { dst = src; }
+    template <class T> static void copy(vector<T> const& src, vector<T>& dst) { dst = src; }
+    template <class T> static T read(T const* p) { return *p; }
+    template <class T> static void write(T* p, T const& v) { *p = v; }
+    static void synchronize() {}
+
+    template <class F> void for_each(std::size_t n, F const& f) const
+    {
+        long long const m = static_cast<long long>(n);
+        if (m == 1)
+        {
+            f(0);
+            return;
+        }
+#pragma omp parallel for schedule(static) num_threads(threads_)
+        for (long long i = 0; i < m; ++i)
+            f(int(i));
+    }
+
+    template <class T, class F, class Op>
+    void transform_reduce_into(std::size_t n, F const& f, T init, Op const& op, T* out) const
+    {
+        constexpr std::size_t chunk = 2048;
+        std::size_t const chunks = (n + chunk - 1) / chunk;
+        partial_.resize(chunks * sizeof(T));
+        T* part = reinterpret_cast<T*>(partial_.data());
+        long long const mc = static_cast<long long>(chunks);
+#pragma omp parallel for schedule(static) num_threads(threads_)
+        for (long long c = 0; c < mc; ++c)
+        {
+            std::size_t const lo = std::size_t(c) * chunk, hi = std::min(n, lo + chunk);
+            T acc = f(int(lo));
+            for (std::size_t i = lo + 1; i < hi; ++i)
+                acc = op(acc, f(int(i)));
+            part[c] = acc;
+        }
+        T acc = init;
+        for (std::size_t c = 0; c < chunks; ++c)
+            acc = op(acc, part[c]);
+        *out = acc;
+    }
+
+    // A batch of identical steps: on the host simply a loop.
+    template <class Step> void run_steps(int count, std::uint64_t /*generation*/, Step const& step) const
+    {
+        for (int k = 0; k < count; ++k)
+            step();
+    }
+
+  private:
+    int threads_;
+    mutable std::vector<unsigned char> partial_;
+};
+
+} // namespace scpack::backends

@@ -1,0 +1,66 @@
+#pragma once
+// Enumerate the contacts of a configuration (each pair once, i < j) for the observables.
+// Runs once per packing, not per step. The force is the elastic part k_n delta n (a minimised
+// packing is at rest; damping would add nothing).
+
+#include "scpack/contact/harmonic_contact.hpp"
+#include "scpack/core/views.hpp"
+
+namespace scpack::kernels
+{
+
+template <class Real> struct ContactRecord
+{
+    int i, j;
+    Real overlap;       // delta_ij
+    Vec3<Real> normal;  // n_ij, from j to i
+    Real s_i, s_j;      // contact location used by the model
+    int end_i, end_j;   // +1 / -1: at that end of the rod, 0: side
+    Vec3<Real> force;   // f_ij, force on i
+    Vec3<Real> com_sep; // R_ij of the interacting images
+    Vec3<int> image;    // image shift (R_ij = R_i - R_j - H image)
+};
+
+template <class Real> struct EnumerateContacts
+{
+    ParticleView<Real> p;
+    NeighborView nbrs;
+    box::PeriodicBox<Real> box;
+    contact::ContactParams<Real> params;
+    ContactRecord<Real>* out; // out[i * nbrs.stride + k]
+    int* out_count;
+
+    SCPACK_HD void operator()(int i) const
+    {
+        int n = 0;
+        int const m = nbrs.count[i];
+        int const* list = nbrs.list + i * nbrs.stride;
+        for (int k = 0; k < m; ++k)
+        {
+            int const j = list[k];
+            if (j < i)
+                continue;
+            Real const dij = contact::pair_contact_distance(p.diam[i], p.diam[j]);
+            contact::PairGeometry<Real> g;
+            if (!contact::pair_geometry(i, j, p.pos, p.axis, p.half_len, dij, box, params.near_parallel, g))
+                continue;
+            ContactRecord<Real> c;
+            c.i = i;
+            c.j = j;
+            c.overlap = dij - g.dist;
+            c.normal = g.normal;
+            c.s_i = g.s_i;
+            c.s_j = g.s_j;
+            c.end_i = contact::end_flag(g.s_i, p.half_len[i]);
+            c.end_j = contact::end_flag(g.s_j, p.half_len[j]);
+            c.force = (params.k_n * c.overlap) * g.normal;
+            c.com_sep = g.com_sep;
+            c.image = g.image;
+            out[i * nbrs.stride + n] = c;
+            ++n;
+        }
+        out_count[i] = n;
+    }
+};
+
+} // namespace scpack::kernels

@@ -1,0 +1,605 @@
+#pragma once
+// Minimizer<Backend, Real, Policy>: owns the device arrays of one packing, runs the FIRE step
+// pipeline on a backend, and applies the stopping rules (SPEC section 3).
+//
+// One step is a fixed sequence of backend launches with no host decision in it:
+//   Drift -> ClearCells -> BinRods -> BuildVerlet -> PairForces(+kick) -> reduce -> Decide
+// (the three neighbour kernels return at once unless a rebuild is flagged on the device).
+// The host looks at the device state once per `check_interval` steps: that is when overflow
+// flags are handled (restore the batch's snapshot, grow, repeat) and convergence is judged.
+//
+// Backend requirements (see backends/scpack/backends/openmp.hpp for the reference):
+//   template <class T> using vector;  T* data(vector<T>&);  void resize(vector<T>&, size_t);
+//   for_each(n, f);  transform_reduce_into(n, f, init, op, T* out);
+//   upload(std::vector<T> const&, vector<T>&);  download(vector<T> const&, std::vector<T>&);
+//   read(T const*) -> T;  write(T*, T);  copy(vector<T> const&, vector<T>&);
+//   run_steps(count, key, step);  name(), device()
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scpack/contact/harmonic_contact.hpp"
+#include "scpack/core/error.hpp"
+#include "scpack/core/views.hpp"
+#include "scpack/geometry/spherocylinder.hpp"
+#include "scpack/kernels/contact_tally.hpp"
+#include "scpack/kernels/contacts.hpp"
+#include "scpack/kernels/integrate.hpp"
+#include "scpack/kernels/neighbor_kernels.hpp"
+#include "scpack/kernels/pair_forces.hpp"
+#include "scpack/minimize/fire.hpp"
+#include "scpack/minimize/status.hpp"
+#include "scpack/neighbor/cell_grid.hpp"
+#include "scpack/packing.hpp"
+
+namespace scpack::minimize
+{
+
+template <class Real, class Policy = Fire<Real>> struct MinimizeParams
+{
+    contact::ContactParams<Real> contact{};
+    typename Policy::Params policy{};
+    Real dt = Real(0.02);        // initial time step (units of sqrt(m / k_n))
+    Real mass = Real(1);         // every rod (the paper's choice)
+    Real skin = Real(0.3);       // Verlet skin (units of length)
+    long long max_steps = 2000000;
+    int check_interval = 500;    // steps between host checks (and the stopping-rule window)
+    Real energy_rel_tol = Real(1e-6); // paper: relative change of E over a window
+    Real ekin_tol = Real(1e-12);      // paper: E_kin / N
+    Real residual_tol = Real(1e-3);   // max|F| and max|tau| against the mean contact force
+    Real energy_floor = Real(1e-16);  // E / N below this: unjammed
+    int stall_checks = 40;            // windows with the paper's criterion met but residuals not
+    Real dt_stall = Real(1e-6);       // dt below dt_stall * initial dt: stalled
+    Real blowup_factor = Real(1e3);   // E above this times its start: diverged
+};
+
+// Progress report at each check.
+struct Progress
+{
+    long long step;
+    double energy_per_particle;
+    double ekin_per_particle;
+    double max_force;
+    double dt;
+    double elapsed;
+};
+
+// Saved minimiser state beyond the packing itself: enough to continue bit-identically.
+template <class Real> struct ResumeState
+{
+    FireState<Real> fire{};
+    double energy_at_last_check = -1; // < 0: no check yet
+    double energy_start = -1;
+    int stall_count = 0;
+};
+
+template <class Backend, class Real = double, class Policy = Fire<Real>> class Minimizer
+{
+  public:
+    using Params = MinimizeParams<Real, Policy>;
+    using Contact = kernels::ContactRecord<Real>;
+    template <class T> using DVec = typename Backend::template vector<T>;
+
+    Minimizer(Backend backend, Packing<Real> const& packing, Params params)
+        : be_(std::move(backend)), prm_(params)
+    {
+        validate_params();
+        upload(packing);
+        resume_.fire = Policy::initial_state(prm_.policy, prm_.dt);
+        be_.write(be_.data(fire_), resume_.fire);
+        initial_forces();
+    }
+
+    Backend const& backend() const { return be_; }
+    Params const& params() const { return prm_; }
+    std::size_t size() const { return n_; }
+    box::PeriodicBox<Real> const& box() const { return box_; }
+
+    // Run FIRE from the current state until a stopping rule fires.
+    MinimizeResult minimize(std::function<void(Progress const&)> const& progress = {},
+                            std::function<void(Minimizer&)> const& on_check = {})
+    {
+        using clock = std::chrono::steady_clock;
+        auto const t0 = clock::now();
+        long long const step0 = be_.read(be_.data(fire_)).step;
+        MinimizeResult res;
+        long long const n = static_cast<long long>(n_);
+        if (resume_.energy_start < 0)
+            resume_.energy_start = double(be_.read(be_.data(fire_)).energy);
+        // a configuration without overlaps is unjammed before any step
+        FireState<Real> fs = be_.read(be_.data(fire_));
+        while (true)
+        {
+            if (double(fs.energy) / double(n) < double(prm_.energy_floor))
+            {
+                res.status = Status::unjammed;
+                res.message = "E/N below the energy floor: the packing is not jammed";
+                break;
+            }
+            if (fs.step >= prm_.max_steps)
+            {
+                res.status = Status::not_converged;
+                res.message = "step cap reached before the stopping criteria were met";
+                break;
+            }
+            int const batch = int(std::min<long long>(prm_.check_interval, prm_.max_steps - fs.step));
+            run_batch(batch);
+            fs = be_.read(be_.data(fire_));
+            double const e = double(fs.energy);
+            double const e_prev = resume_.energy_at_last_check;
+            resume_.energy_at_last_check = e;
+            if (progress)
+            {
+                double const el = std::chrono::duration<double>(clock::now() - t0).count();
+                progress({fs.step, e / double(n), double(fs.ekin) / double(n), std::sqrt(double(fs.max_force2)),
+                          double(fs.dt), el});
+            }
+            if (!std::isfinite(e) || !std::isfinite(double(fs.max_force2)) || !std::isfinite(double(fs.max_torque2)))
+            {
+                res.status = Status::diverged;
+                res.message = "non-finite energy or force: the time step is far too large or the input is broken";
+                break;
+            }
+            if (resume_.energy_start > 0 && e > double(prm_.blowup_factor) * resume_.energy_start)
+            {
+                std::ostringstream os;
+                os << "energy grew from " << resume_.energy_start << " to " << e << ": the dynamics diverged";
+                res.status = Status::diverged;
+                res.message = os.str();
+                break;
+            }
+            if (e / double(n) < double(prm_.energy_floor))
+                continue; // reported as unjammed at the top of the loop (before dt: with no
+                          // contacts left P = 0 and FIRE halves dt every step)
+            if (double(fs.dt) < double(prm_.dt_stall) * double(prm_.dt))
+            {
+                res.status = Status::stalled;
+                res.message = "FIRE time step collapsed";
+                break;
+            }
+            bool const paper_criterion = e_prev > 0 && std::abs(e - e_prev) < double(prm_.energy_rel_tol) * e_prev &&
+                                         double(fs.ekin) / double(n) < double(prm_.ekin_tol);
+            if (on_check)
+                on_check(*this);
+            if (!paper_criterion)
+            {
+                resume_.stall_count = 0;
+                continue;
+            }
+            fill_residuals(fs, res);
+            if (res.residual_force < double(prm_.residual_tol) && res.residual_torque < double(prm_.residual_tol))
+            {
+                res.status = Status::converged;
+                res.message = "paper's criterion and force/torque residuals met";
+                break;
+            }
+            if (++resume_.stall_count >= prm_.stall_checks)
+            {
+                res.status = Status::stalled;
+                res.message = "energy and kinetic energy settled but force/torque residuals did not drop";
+                break;
+            }
+        }
+        fs = be_.read(be_.data(fire_));
+        fill_residuals(fs, res);
+        res.steps = fs.step;
+        res.energy = double(fs.energy);
+        res.ekin = double(fs.ekin);
+        res.dt = double(fs.dt);
+        res.resets = fs.resets;
+        res.rebuilds = be_.read(be_.data(flags_) + 1);
+        res.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
+        res.steps_per_second = res.wall_seconds > 0 ? double(fs.step - step0) / res.wall_seconds : 0;
+        return res;
+    }
+
+    // Advance exactly `steps` FIRE steps, with no stopping rule (benchmarks, tests).
+    void run_steps(long long steps)
+    {
+        while (steps > 0)
+        {
+            int const b = int(std::min<long long>(steps, prm_.check_interval));
+            run_batch(b);
+            steps -= b;
+        }
+    }
+
+    // Current configuration (positions, orientations, velocities, angular momenta).
+    Packing<Real> packing() const
+    {
+        Packing<Real> p;
+        p.box = box_;
+        be_.download(pos_, p.pos);
+        be_.download(quat_, p.quat);
+        be_.download(vel_, p.vel);
+        be_.download(angmom_, p.angmom);
+        p.diam = diam_host_;
+        p.length = length_host_;
+        return p;
+    }
+
+    // Forces and torques of the current configuration (host copies).
+    void forces(std::vector<Vec3<Real>>& f, std::vector<Vec3<Real>>& t) const
+    {
+        be_.download(force_, f);
+        be_.download(torque_, t);
+    }
+
+    FireState<Real> fire_state() const { return be_.read(be_.data(fire_)); }
+    ResumeState<Real> resume_state() const
+    {
+        ResumeState<Real> r = resume_;
+        r.fire = fire_state();
+        return r;
+    }
+
+    // Continue from a saved state (checkpoint): the packing must carry velocities.
+    void restore(Packing<Real> const& p, ResumeState<Real> const& r)
+    {
+        upload(p);
+        resume_ = r;
+        be_.write(be_.data(fire_), r.fire);
+        initial_forces();
+        FireState<Real> fs = r.fire; // keep the saved decision; refresh nothing but the arrays
+        be_.write(be_.data(fire_), fs);
+    }
+
+    // Every contact of the current configuration (i < j). `rule` overrides the near-parallel
+    // rule, e.g. to report the exact-geometry contacts beside the model's.
+    std::vector<Contact> contacts(geometry::NearParallelRule const* rule = nullptr)
+    {
+        contact::ContactParams<Real> cp = prm_.contact;
+        if (rule)
+            cp.near_parallel.rule = *rule;
+        DVec<Contact> out;
+        DVec<int> count;
+        be_.resize(out, n_ * std::size_t(nbr_cap_));
+        be_.resize(count, n_);
+        be_.for_each(n_, kernels::EnumerateContacts<Real>{view(), nbr_view(), box_, cp, be_.data(out), be_.data(count)});
+        std::vector<Contact> all;
+        std::vector<int> cnt;
+        be_.download(out, all);
+        be_.download(count, cnt);
+        std::vector<Contact> res;
+        for (std::size_t i = 0; i < n_; ++i)
+            for (int k = 0; k < cnt[i]; ++k)
+                res.push_back(all[i * std::size_t(nbr_cap_) + std::size_t(k)]);
+        return res;
+    }
+
+    // Affine volume change dV/V = -dgamma (orientations and lengths unchanged).
+    void compress(Real dgamma)
+    {
+        Packing<Real> p = packing();
+        Real const scale = std::cbrt(Real(1) - dgamma);
+        for (auto& r : p.pos)
+            r = box::affine_compress(r, scale);
+        p.box.edge *= scale;
+        upload(p);
+        initial_forces();
+    }
+
+    // Affine simple shear x += dgamma y with the Lees-Edwards strain raised by dgamma.
+    void shear(Real dgamma)
+    {
+        Packing<Real> p = packing();
+        for (auto& r : p.pos)
+            r = box::affine_shear(r, dgamma);
+        p.box.strain += dgamma;
+        upload(p);
+        initial_forces();
+    }
+
+    // Restart FIRE (dt, alpha) after a deformation, keeping the step counter.
+    void reset_fire()
+    {
+        FireState<Real> fs = fire_state();
+        FireState<Real> f0 = Policy::initial_state(prm_.policy, prm_.dt);
+        f0.step = fs.step;
+        f0.energy = fs.energy;
+        be_.write(be_.data(fire_), f0);
+        resume_.energy_at_last_check = -1;
+        resume_.energy_start = -1;
+        resume_.stall_count = 0;
+    }
+
+    int neighbor_capacity() const { return nbr_cap_; }
+    neighbor::CellGrid<Real> const& grid() const { return grid_; }
+
+    // Largest centre distance at which two rods can be listed as neighbours.
+    Real pair_reach() const { return Real(2) * h_max_ + d_max_ + prm_.skin; }
+
+  private:
+    void validate_params() const
+    {
+        auto fail = [](char const* field, double v, char const* why) {
+            std::ostringstream os;
+            os << "scpack::Minimizer: " << field << " = " << v << ": " << why;
+            throw Error(os.str());
+        };
+        if (!(prm_.dt > 0)) fail("dt", prm_.dt, "must be > 0");
+        if (!(prm_.mass > 0)) fail("mass", prm_.mass, "must be > 0");
+        if (!(prm_.skin > 0)) fail("skin", prm_.skin, "must be > 0");
+        if (!(prm_.contact.k_n > 0)) fail("k_n", prm_.contact.k_n, "must be > 0");
+        if (!(prm_.contact.c_n >= 0)) fail("c_n", prm_.contact.c_n, "must be >= 0");
+        if (prm_.check_interval < 1) fail("check_interval", prm_.check_interval, "must be >= 1");
+        if (prm_.max_steps < 1) fail("max_steps", double(prm_.max_steps), "must be >= 1");
+        if (!(prm_.energy_rel_tol > 0)) fail("energy_rel_tol", prm_.energy_rel_tol, "must be > 0");
+        if (!(prm_.ekin_tol > 0)) fail("ekin_tol", prm_.ekin_tol, "must be > 0");
+        if (!(prm_.residual_tol > 0)) fail("residual_tol", prm_.residual_tol, "must be > 0");
+        if (!(prm_.energy_floor >= 0)) fail("energy_floor", prm_.energy_floor, "must be >= 0");
+    }
+
+    ParticleView<Real> view()
+    {
+        return {be_.data(pos_),    be_.data(quat_),   be_.data(axis_),   be_.data(vel_),
+                be_.data(angmom_), be_.data(force_),  be_.data(torque_), be_.data(energy_),
+                be_.data(diam_),   be_.data(half_len_), be_.data(inv_inertia_)};
+    }
+
+    NeighborView nbr_view() { return {be_.data(nbr_count_), be_.data(nbr_list_), nbr_cap_}; }
+
+    void upload(Packing<Real> const& p)
+    {
+        std::size_t const n = p.size();
+        SCPACK_REQUIRE(n >= 2, "scpack::Minimizer: the packing needs at least 2 rods");
+        SCPACK_REQUIRE(p.quat.size() == n && p.diam.size() == n && p.length.size() == n,
+                       "scpack::Minimizer: pos, quat, diam and length must have the same size");
+        n_ = n;
+        box_ = p.box;
+        diam_host_ = p.diam;
+        length_host_ = p.length;
+        std::vector<Vec3<Real>> pos(n), axis(n), vel(n, Vec3<Real>{0, 0, 0}), L(n, Vec3<Real>{0, 0, 0});
+        std::vector<Quat<Real>> quat(n);
+        std::vector<Real> half(n), inv_i(n);
+        h_max_ = 0;
+        d_max_ = 0;
+        double h_sum = 0, d_sum = 0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            SCPACK_REQUIRE(p.diam[i] > 0 && p.length[i] >= 0, "scpack::Minimizer: rod diameters must be > 0 and lengths >= 0");
+            pos[i] = box_.wrap(p.pos[i]);
+            quat[i] = normalized(p.quat[i]);
+            axis[i] = body_axis(quat[i]);
+            half[i] = Real(0.5) * p.length[i];
+            auto const in = geometry::sc_inertia(double(prm_.mass), double(p.diam[i]), double(p.length[i]));
+            inv_i[i] = Real(1.0 / in.perpendicular);
+            if (!p.vel.empty())
+                vel[i] = p.vel[i];
+            if (!p.angmom.empty())
+                L[i] = kernels::remove_axial(p.angmom[i], axis[i]);
+            h_max_ = std::max(h_max_, half[i]);
+            d_max_ = std::max(d_max_, p.diam[i]);
+            h_sum += half[i];
+            d_sum += p.diam[i];
+        }
+        lever_ = h_sum > 0 ? h_sum / double(n) : 0.5 * d_sum / double(n);
+        Real const reach = pair_reach();
+        if (!(reach < box_.max_min_image_reach()))
+        {
+            std::ostringstream os;
+            os << "scpack::Minimizer: box edge " << box_.edge << " is too small for rods of length " << 2 * h_max_
+               << " and diameter " << d_max_ << " with skin " << prm_.skin
+               << ": the minimum image needs half the edge above l_max + d_max + skin = " << reach;
+            throw Error(os.str());
+        }
+        be_.upload(pos, pos_);
+        be_.upload(quat, quat_);
+        be_.upload(axis, axis_);
+        be_.upload(vel, vel_);
+        be_.upload(L, angmom_);
+        be_.upload(half, half_len_);
+        be_.upload(p.diam, diam_);
+        be_.upload(inv_i, inv_inertia_);
+        be_.resize(force_, n);
+        be_.resize(torque_, n);
+        be_.resize(energy_, n);
+        be_.upload(pos, ref_pos_);
+        be_.upload(axis, ref_axis_);
+        be_.resize(fire_, 1);
+        be_.resize(sums_, 1);
+        be_.resize(tally_, 1);
+        if (be_.size(flags_) != 2)
+            be_.upload(std::vector<int>{0, 0}, flags_);
+        setup_neighbors();
+        ++generation_;
+    }
+
+    void setup_neighbors()
+    {
+        Real const reach = pair_reach();
+        grid_ = neighbor::make_cell_grid(box_, reach);
+        int const cells = grid_.total();
+        double const per_cell = double(n_) / double(cells);
+        if (cell_cap_ == 0 || cells != cells_)
+            cell_cap_ = int(std::min<double>(double(n_), std::ceil(2.0 * per_cell + 4.0 * std::sqrt(per_cell) + 16)));
+        cells_ = cells;
+        if (nbr_cap_ == 0)
+        {
+            // expected neighbours: number density times the excluded volume at d_max + skin
+            double const dens = double(n_) / double(box_.volume());
+            double const excl = geometry::sc_excluded_volume(double(d_max_ + prm_.skin), double(2 * h_max_));
+            nbr_cap_ = int(std::min<double>(double(n_ - 1), std::ceil(1.5 * dens * excl + 32)));
+            nbr_cap_ = std::max(nbr_cap_, 1);
+        }
+        be_.resize(cell_count_, std::size_t(cells));
+        be_.resize(cell_slots_, std::size_t(cells) * std::size_t(cell_cap_));
+        be_.resize(nbr_count_, n_);
+        be_.resize(nbr_list_, n_ * std::size_t(nbr_cap_));
+    }
+
+    void flag_rebuild()
+    {
+        int f = be_.read(be_.data(flags_));
+        be_.write(be_.data(flags_), (f & ~int(CELL_OVERFLOW | NEIGHBOR_OVERFLOW)) | int(REBUILD_NEEDED));
+    }
+
+    // Grow whichever buffer overflowed; true if anything did.
+    bool handle_overflow()
+    {
+        int const f = be_.read(be_.data(flags_));
+        if (!(f & (CELL_OVERFLOW | NEIGHBOR_OVERFLOW)))
+            return false;
+        if (f & CELL_OVERFLOW)
+            cell_cap_ = int(std::min<std::size_t>(n_, std::size_t(cell_cap_) * 2));
+        if (f & NEIGHBOR_OVERFLOW)
+            nbr_cap_ = int(std::min<std::size_t>(n_ - 1, std::size_t(nbr_cap_) * 3 / 2 + 8));
+        setup_neighbors();
+        ++generation_;
+        flag_rebuild();
+        return true;
+    }
+
+    void build_neighbors()
+    {
+        int* flags = be_.data(flags_);
+        be_.for_each(std::size_t(cells_), kernels::ClearCells{be_.data(cell_count_), flags});
+        be_.for_each(n_, kernels::BinRods<Real>{be_.data(pos_), grid_, be_.data(cell_count_), be_.data(cell_slots_),
+                                                cell_cap_, flags});
+        be_.for_each(n_, kernels::BuildVerlet<Real>{be_.data(pos_), be_.data(axis_), be_.data(half_len_),
+                                                    be_.data(diam_), grid_, be_.data(cell_count_),
+                                                    be_.data(cell_slots_), cell_cap_, be_.data(nbr_count_),
+                                                    be_.data(nbr_list_), nbr_cap_, prm_.skin, be_.data(ref_pos_),
+                                                    be_.data(ref_axis_), flags});
+    }
+
+    template <bool Damped, bool Kick> void pair_forces()
+    {
+        be_.for_each(n_, kernels::PairForces<Real, Damped, Kick>{view(), nbr_view(), box_, prm_.contact,
+                                                                  be_.data(fire_), Real(1) / prm_.mass,
+                                                                  be_.data(flags_)});
+    }
+
+    void reduce_sums()
+    {
+        be_.transform_reduce_into(n_, kernels::StepSumsOf<Real>{view(), prm_.mass}, StepSums<Real>{},
+                                  CombineStepSums<Real>{}, be_.data(sums_));
+    }
+
+    // Forces of the current configuration with a fresh neighbour list (no time step).
+    void initial_forces()
+    {
+        flag_rebuild();
+        while (true)
+        {
+            build_neighbors();
+            if (prm_.contact.c_n > 0)
+                pair_forces<true, false>();
+            else
+                pair_forces<false, false>();
+            if (!handle_overflow())
+                break;
+        }
+        reduce_sums();
+        StepSums<Real> s = be_.read(be_.data(sums_));
+        FireState<Real> fs = be_.read(be_.data(fire_));
+        fs.energy = s.energy;
+        fs.max_force2 = s.max_force2;
+        fs.max_torque2 = s.max_torque2;
+        be_.write(be_.data(fire_), fs);
+    }
+
+    void step()
+    {
+        int* flags = be_.data(flags_);
+        be_.for_each(n_, kernels::Drift<Real>{view(), be_.data(fire_), box_, Real(1) / prm_.mass, be_.data(ref_pos_),
+                                              be_.data(ref_axis_), Real(0.5) * prm_.skin, flags});
+        build_neighbors();
+        if (prm_.contact.c_n > 0)
+        {
+            pair_forces<true, false>();
+            be_.for_each(n_, kernels::Kick<Real>{view(), be_.data(fire_), Real(1) / prm_.mass});
+        }
+        else
+            pair_forces<false, true>();
+        reduce_sums();
+        be_.for_each(1, typename Policy::Decide{be_.data(fire_), be_.data(sums_), prm_.policy});
+    }
+
+    // `count` steps; on a buffer overflow the batch is repeated from its snapshot.
+    void run_batch(int count)
+    {
+        snapshot();
+        while (true)
+        {
+            be_.run_steps(count, generation_, [this] { step(); });
+            if (!handle_overflow())
+                return;
+            restore_snapshot();
+        }
+    }
+
+    void snapshot()
+    {
+        be_.copy(pos_, s_pos_);
+        be_.copy(quat_, s_quat_);
+        be_.copy(axis_, s_axis_);
+        be_.copy(vel_, s_vel_);
+        be_.copy(angmom_, s_angmom_);
+        be_.copy(force_, s_force_);
+        be_.copy(torque_, s_torque_);
+        be_.copy(energy_, s_energy_);
+        be_.copy(fire_, s_fire_);
+    }
+
+    void restore_snapshot()
+    {
+        be_.copy(s_pos_, pos_);
+        be_.copy(s_quat_, quat_);
+        be_.copy(s_axis_, axis_);
+        be_.copy(s_vel_, vel_);
+        be_.copy(s_angmom_, angmom_);
+        be_.copy(s_force_, force_);
+        be_.copy(s_torque_, torque_);
+        be_.copy(s_energy_, energy_);
+        be_.copy(s_fire_, fire_);
+    }
+
+    void fill_residuals(FireState<Real> const& fs, MinimizeResult& res)
+    {
+        be_.transform_reduce_into(n_, kernels::TallyContacts<Real>{view(), nbr_view(), box_, prm_.contact},
+                                  kernels::ContactTally<Real>{}, kernels::CombineTally<Real>{}, be_.data(tally_));
+        kernels::ContactTally<Real> const t = be_.read(be_.data(tally_));
+        res.max_force = std::sqrt(double(fs.max_force2));
+        res.max_torque = std::sqrt(double(fs.max_torque2));
+        res.mean_contact_force = t.contacts > 0 ? double(t.force_sum) / double(t.contacts) : 0.0;
+        double const fc = res.mean_contact_force;
+        res.residual_force = fc > 0 ? res.max_force / fc : INFINITY;
+        res.residual_torque = fc > 0 && lever_ > 0 ? res.max_torque / (fc * lever_) : (res.max_torque > 0 ? INFINITY : 0.0);
+        if (fc <= 0)
+            res.residual_force = res.max_force > 0 ? INFINITY : 0.0;
+    }
+
+    Backend be_;
+    Params prm_;
+    std::size_t n_ = 0;
+    box::PeriodicBox<Real> box_{};
+    std::vector<Real> diam_host_, length_host_;
+    Real h_max_ = 0, d_max_ = 0;
+    double lever_ = 1;
+    neighbor::CellGrid<Real> grid_{};
+    int cells_ = 0, cell_cap_ = 0, nbr_cap_ = 0;
+    std::uint64_t generation_ = 0;
+    ResumeState<Real> resume_{};
+
+    DVec<Vec3<Real>> pos_, axis_, vel_, angmom_, force_, torque_, ref_pos_, ref_axis_;
+    DVec<Quat<Real>> quat_;
+    DVec<Real> energy_, diam_, half_len_, inv_inertia_;
+    DVec<int> cell_count_, cell_slots_, nbr_count_, nbr_list_, flags_;
+    DVec<FireState<Real>> fire_;
+    DVec<StepSums<Real>> sums_;
+    DVec<kernels::ContactTally<Real>> tally_;
+    // batch snapshot
+    DVec<Vec3<Real>> s_pos_, s_axis_, s_vel_, s_angmom_, s_force_, s_torque_;
+    DVec<Quat<Real>> s_quat_;
+    DVec<Real> s_energy_;
+    DVec<FireState<Real>> s_fire_;
+};
+
+} // namespace scpack::minimize

@@ -1,0 +1,117 @@
+#pragma once
+// Observables of one packing from its contact list (SPEC section 4). Host code, run once per
+// packing. Contacts are the i < j records of kernels::ContactRecord.
+//
+//   N_r  rattlers: rods without contacts (the paper's rule)
+//   z    = 2 N_c / (N - N_r);  z_e end incidences per non-rattler;  z_s = z - z_e
+//   N_ec rods with contacts at both ends;  f = N_ec / (N - N_r);  z_c = 8 + 2 f;  dz = z - z_c
+//   P_ab = (1/V) sum_{k<l} f^a_kl R^b_kl  (centre-of-mass separations of the interacting images)
+//   p = tr P / 3;  p_s, P_s the same over side contacts (at neither participant's end)
+//   sigma = -P_xy (and sigma_s), E/N, <delta^2> = 2E/(k_n N_c), <delta>, phi
+// For spheres (l = 0) every contact sits "at the end" s = +h = 0: z_e = z and f = 0.
+
+#include <cstddef>
+#include <vector>
+
+#include "scpack/kernels/contacts.hpp"
+#include "scpack/packing.hpp"
+
+namespace scpack::observables
+{
+
+struct PackingObservables
+{
+    long long n = 0;
+    long long contacts = 0;      // N_c
+    long long rattlers = 0;      // N_r
+    double z = 0, z_e = 0, z_s = 0;
+    long long both_end_rods = 0; // N_ec
+    double f = 0, z_c = 0, dz = 0;
+    double pressure_tensor[3][3] = {};      // P_ab
+    double pressure_tensor_side[3][3] = {}; // side-contact part
+    double p = 0, p_s = 0;
+    double sigma = 0, sigma_s = 0; // -P_xy
+    double energy = 0;             // sum k delta^2 / 2 of the contacts given
+    double energy_per_particle = 0;
+    double mean_sq_overlap = 0;    // <delta^2>
+    double mean_overlap = 0;       // <delta>
+    double max_overlap = 0;
+    double phi = 0;
+    double volume = 0;
+};
+
+template <class Real>
+PackingObservables compute_observables(Packing<Real> const& packing,
+                                       std::vector<kernels::ContactRecord<Real>> const& contacts, double k_n)
+{
+    PackingObservables o;
+    std::size_t const n = packing.size();
+    o.n = static_cast<long long>(n);
+    o.volume = double(packing.box.volume());
+    o.phi = packing.volume_fraction();
+    std::vector<int> degree(n, 0), plus_end(n, 0), minus_end(n, 0);
+    long long end_incidences = 0;
+    double sum_d = 0, sum_d2 = 0;
+    for (auto const& c : contacts)
+    {
+        degree[c.i] += 1;
+        degree[c.j] += 1;
+        if (c.end_i != 0)
+        {
+            ++end_incidences;
+            (c.end_i > 0 ? plus_end : minus_end)[c.i] += 1;
+        }
+        if (c.end_j != 0)
+        {
+            ++end_incidences;
+            (c.end_j > 0 ? plus_end : minus_end)[c.j] += 1;
+        }
+        bool const side = c.end_i == 0 && c.end_j == 0;
+        Real const f[3] = {c.force.x, c.force.y, c.force.z};
+        Real const R[3] = {c.com_sep.x, c.com_sep.y, c.com_sep.z};
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b)
+            {
+                double const v = double(f[a]) * double(R[b]) / o.volume;
+                o.pressure_tensor[a][b] += v;
+                if (side)
+                    o.pressure_tensor_side[a][b] += v;
+            }
+        double const d = double(c.overlap);
+        sum_d += d;
+        sum_d2 += d * d;
+        o.max_overlap = d > o.max_overlap ? d : o.max_overlap;
+    }
+    o.contacts = static_cast<long long>(contacts.size());
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (degree[i] == 0)
+            ++o.rattlers;
+        if (plus_end[i] > 0 && minus_end[i] > 0)
+            ++o.both_end_rods;
+    }
+    double const active = double(o.n - o.rattlers);
+    if (active > 0)
+    {
+        o.z = 2.0 * double(o.contacts) / active;
+        o.z_e = double(end_incidences) / active;
+        o.z_s = o.z - o.z_e;
+        o.f = double(o.both_end_rods) / active;
+    }
+    o.z_c = 8.0 + 2.0 * o.f;
+    o.dz = o.z - o.z_c;
+    o.p = (o.pressure_tensor[0][0] + o.pressure_tensor[1][1] + o.pressure_tensor[2][2]) / 3.0;
+    o.p_s = (o.pressure_tensor_side[0][0] + o.pressure_tensor_side[1][1] + o.pressure_tensor_side[2][2]) / 3.0;
+    o.sigma = -o.pressure_tensor[0][1];
+    o.sigma_s = -o.pressure_tensor_side[0][1];
+    o.energy = 0.5 * k_n * sum_d2;
+    o.energy_per_particle = o.energy / double(o.n);
+    if (o.contacts > 0)
+    {
+        o.mean_sq_overlap = sum_d2 / double(o.contacts); // = 2E / (k_n N_c)
+        o.mean_overlap = sum_d / double(o.contacts);
+    }
+    return o;
+}
+
+} // namespace scpack::observables

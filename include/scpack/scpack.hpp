@@ -1,0 +1,23 @@
+#pragma once
+// Umbrella header of the scpack core (no backend): include a backend from
+// backends/scpack/backends/ beside it to run anything.
+//
+// Where things are:
+//   segment distance, near-parallel blend   geometry/segment_distance.hpp
+//   contact force, torque, energy           contact/harmonic_contact.hpp, contact/pair_geometry.hpp
+//   periodic / Lees-Edwards box             box/periodic_box.hpp
+//   neighbour search                        neighbor/cell_grid.hpp, kernels/neighbor_kernels.hpp
+//   rigid-body step (quaternions)           kernels/rigid_body.hpp, kernels/integrate.hpp
+//   FIRE step and stopping rules            minimize/fire.hpp, minimize/minimizer.hpp
+//   pressure tensor, z, f, dz               observables/contact_stats.hpp
+
+#include "scpack/box/periodic_box.hpp"
+#include "scpack/contact/harmonic_contact.hpp"
+#include "scpack/geometry/segment_distance.hpp"
+#include "scpack/geometry/spherocylinder.hpp"
+#include "scpack/init/random_packing.hpp"
+#include "scpack/minimize/fire.hpp"
+#include "scpack/minimize/minimizer.hpp"
+#include "scpack/observables/contact_stats.hpp"
+#include "scpack/packing.hpp"
+#include "scpack/version.hpp"

@@ -1,0 +1,71 @@
+# Catch2 v3 where available (GPU machine), else Debian's v2.13.
+find_package(Catch2 3 QUIET)
+if(Catch2_FOUND)
+  set(SCPACK_CATCH_MAIN Catch2::Catch2WithMain)
+  set(SCPACK_CATCH_MAIN_SRC "")
+else()
+  find_package(Catch2 2 REQUIRED)
+  set(SCPACK_CATCH_MAIN Catch2::Catch2)
+  set(SCPACK_CATCH_MAIN_SRC ${CMAKE_CURRENT_SOURCE_DIR}/catch_main.cpp)
+endif()
+
+# Tests of the backend-free core (geometry, box, evaluators): one executable.
+set(SCPACK_CORE_TESTS
+  test_geometry.cpp
+)
+# Tests that run the engine: built once per enabled backend.
+set(SCPACK_BACKEND_TESTS
+  test_minimize.cpp
+)
+
+foreach(src IN LISTS SCPACK_CORE_TESTS)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
+    list(APPEND core_srcs ${src})
+  endif()
+endforeach()
+foreach(src IN LISTS SCPACK_BACKEND_TESTS)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
+    list(APPEND backend_srcs ${src})
+  endif()
+endforeach()
+
+add_executable(scpack_tests_core ${core_srcs} ${SCPACK_CATCH_MAIN_SRC})
+target_link_libraries(scpack_tests_core PRIVATE scpack::scpack ${SCPACK_CATCH_MAIN})
+target_include_directories(scpack_tests_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME core COMMAND scpack_tests_core)
+
+add_executable(scpack_tests_omp ${backend_srcs} ${SCPACK_CATCH_MAIN_SRC})
+target_link_libraries(scpack_tests_omp PRIVATE scpack::scpack ${SCPACK_CATCH_MAIN})
+target_include_directories(scpack_tests_omp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The OpenMP backend at 1 and 2 threads (results must not depend on it).
+add_test(NAME omp_1thread COMMAND scpack_tests_omp)
+set_tests_properties(omp_1thread PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+add_test(NAME omp_2threads COMMAND scpack_tests_omp)
+set_tests_properties(omp_2threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+
+if(TARGET scpack_thrust_omp)
+  add_executable(scpack_tests_thrust_omp ${backend_srcs} ${SCPACK_CATCH_MAIN_SRC})
+  target_link_libraries(scpack_tests_thrust_omp PRIVATE scpack_thrust_omp ${SCPACK_CATCH_MAIN})
+  target_include_directories(scpack_tests_thrust_omp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(scpack_tests_thrust_omp PRIVATE SCPACK_TEST_BACKEND_THRUST)
+  add_test(NAME thrust_omp COMMAND scpack_tests_thrust_omp)
+  set_tests_properties(thrust_omp PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+endif()
+
+if(TARGET scpack_thrust_cuda)
+  # the same test sources, compiled by nvcc
+  foreach(src IN LISTS backend_srcs)
+    get_filename_component(stem ${src} NAME_WE)
+    set(cu ${CMAKE_CURRENT_BINARY_DIR}/cuda/${stem}.cu)
+    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/cuda)
+    file(WRITE ${cu}.in "#include \"${CMAKE_CURRENT_SOURCE_DIR}/${src}\"\n")
+    configure_file(${cu}.in ${cu} COPYONLY)
+    list(APPEND cuda_srcs ${cu})
+  endforeach()
+  add_executable(scpack_tests_cuda ${cuda_srcs} ${SCPACK_CATCH_MAIN_SRC})
+  target_link_libraries(scpack_tests_cuda PRIVATE scpack_thrust_cuda ${SCPACK_CATCH_MAIN})
+  target_include_directories(scpack_tests_cuda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(scpack_tests_cuda PRIVATE SCPACK_TEST_BACKEND_THRUST)
+  add_test(NAME cuda COMMAND scpack_tests_cuda)
+  set_tests_properties(cuda PROPERTIES LABELS gpu)
+endif()

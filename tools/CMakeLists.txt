@@ -1,0 +1,1 @@
+# sc_jam comes with its own issue; placeholder until then
