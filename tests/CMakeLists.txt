@@ -69,3 +69,8 @@ if(TARGET scpack_thrust_cuda)
   add_test(NAME cuda COMMAND scpack_tests_cuda)
   set_tests_properties(cuda PROPERTIES LABELS gpu)
 endif()
+
+# end-to-end tests of the tools (sc_jam): their own CMakeLists
+if(SCPACK_ENABLE_TOOLS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
+  add_subdirectory(tools)
+endif()
