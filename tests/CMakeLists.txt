@@ -12,6 +12,8 @@ endif()
 # Tests of the backend-free core (geometry, box, evaluators): one executable.
 set(SCPACK_CORE_TESTS
   test_geometry.cpp
+  test_box.cpp
+  test_shape.cpp
 )
 # Tests that run the engine: built once per enabled backend.
 set(SCPACK_BACKEND_TESTS
@@ -57,9 +59,7 @@ if(TARGET scpack_thrust_cuda)
   foreach(src IN LISTS backend_srcs)
     get_filename_component(stem ${src} NAME_WE)
     set(cu ${CMAKE_CURRENT_BINARY_DIR}/cuda/${stem}.cu)
-    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/cuda)
-    file(WRITE ${cu}.in "#include \"${CMAKE_CURRENT_SOURCE_DIR}/${src}\"\n")
-    configure_file(${cu}.in ${cu} COPYONLY)
+    file(CONFIGURE OUTPUT ${cu} CONTENT "#include \"${CMAKE_CURRENT_SOURCE_DIR}/${src}\"\n")
     list(APPEND cuda_srcs ${cu})
   endforeach()
   add_executable(scpack_tests_cuda ${cuda_srcs} ${SCPACK_CATCH_MAIN_SRC})
