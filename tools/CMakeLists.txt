@@ -1,1 +1,2 @@
-# sc_jam comes with its own issue; placeholder until then
+# Tools: sc_jam (JSON config in, HDF5 packing out).
+add_subdirectory(sc_jam)

@@ -1,0 +1,35 @@
+enable_language(C) # FindHDF5 probes with a C compile
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 QUIET CONFIG)
+if(NOT CLI11_FOUND)
+  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+endif()
+
+# git revision at configure time (provenance in every packing)
+set(SCJAM_GIT_REVISION "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --abbrev=12
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE SCJAM_GIT_REVISION
+    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(NOT SCJAM_GIT_REVISION)
+    set(SCJAM_GIT_REVISION "unknown")
+  endif()
+endif()
+
+# The front end: CLI, JSON config, HDF5 output. Backend translation units (run_<name>.cpp)
+# see only settings.hpp / run.hpp and scpack.
+add_library(sc_jam_front STATIC config.cpp output.cpp backends.cpp)
+target_include_directories(sc_jam_front PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(sc_jam_front PUBLIC scpack::core ${HDF5_C_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(sc_jam_front PRIVATE SCJAM_GIT_REVISION="${SCJAM_GIT_REVISION}")
+
+add_executable(sc_jam main.cpp run_omp.cpp)
+target_link_libraries(sc_jam PRIVATE sc_jam_front scpack::scpack nlohmann_json::nlohmann_json)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(sc_jam PRIVATE CLI11::CLI11)
+else()
+  target_include_directories(sc_jam PRIVATE ${CLI11_INCLUDE_DIR})
+endif()
+install(TARGETS sc_jam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,36 @@
+#include "backends.hpp"
+
+namespace scjam
+{
+
+std::vector<BackendEntry> const& backend_registry()
+{
+    static std::vector<BackendEntry> const r = {
+        {"omp", "OpenMP on the host (threads: --threads)", &run_omp},
+#if SCJAM_HAVE_THRUST_OMP
+        {"thrust_omp", "Thrust on its OpenMP device system", &run_thrust_omp},
+#endif
+#if SCJAM_HAVE_CUDA
+        {"cuda", "Thrust on CUDA", &run_cuda},
+#endif
+    };
+    return r;
+}
+
+BackendEntry const* find_backend(std::string const& name)
+{
+    for (auto const& e : backend_registry())
+        if (name == e.name)
+            return &e;
+    return nullptr;
+}
+
+std::string backend_names()
+{
+    std::string s;
+    for (auto const& e : backend_registry())
+        s += (s.empty() ? "" : "|") + std::string(e.name);
+    return s;
+}
+
+} // namespace scjam

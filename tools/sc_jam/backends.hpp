@@ -1,0 +1,36 @@
+#pragma once
+// The registry of sc_jam backends (`--backend NAME`). Each entry's run function lives in its
+// own translation unit, run_<name>.cpp (or .cu), which instantiates run_jam<Backend> from
+// run.hpp. To add one: write run_<name>.cpp, declare it below, add it under its #if in
+// backends.cpp, and compile that file into sc_jam with the define (tools/sc_jam/CMakeLists.txt).
+
+#include <string>
+#include <vector>
+
+#include "settings.hpp"
+
+namespace scjam
+{
+
+using RunFunction = Outcome (*)(Settings const&, Hooks const&);
+
+struct BackendEntry
+{
+    char const* name;
+    char const* description;
+    RunFunction run;
+};
+
+std::vector<BackendEntry> const& backend_registry();
+BackendEntry const* find_backend(std::string const& name);
+std::string backend_names(); // "omp|..."
+
+Outcome run_omp(Settings const&, Hooks const&);
+#if SCJAM_HAVE_THRUST_OMP
+Outcome run_thrust_omp(Settings const&, Hooks const&);
+#endif
+#if SCJAM_HAVE_CUDA
+Outcome run_cuda(Settings const&, Hooks const&);
+#endif
+
+} // namespace scjam

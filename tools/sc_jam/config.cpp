@@ -1,0 +1,510 @@
+// sc_jam's configuration: one table of keys drives parsing, validation, the default config,
+// its documentation (--print-default-config, --help) and the README's reference table.
+
+#include "config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "backends.hpp"
+#include "scpack/geometry/spherocylinder.hpp"
+
+namespace scjam
+{
+namespace
+{
+
+using json = nlohmann::json;
+using scpack::geometry::NearParallelRule;
+
+enum class Type
+{
+    integer,
+    real,
+    string,
+    boolean
+};
+
+char const* type_name(Type t)
+{
+    switch (t)
+    {
+    case Type::integer: return "integer";
+    case Type::real: return "number";
+    case Type::string: return "string";
+    case Type::boolean: return "boolean";
+    }
+    return "?";
+}
+
+struct Key
+{
+    char const* section;
+    char const* name;
+    Type type;
+    json def;
+    char const* doc;
+    std::function<void(Settings&, json const&)> set;
+    std::function<json(Settings const&)> get;
+    std::string path() const { return std::string(section) + "." + name; }
+};
+
+char const* rule_name(NearParallelRule r)
+{
+    switch (r)
+    {
+    case NearParallelRule::exact: return "exact";
+    case NearParallelRule::linear_theta: return "linear_theta";
+    case NearParallelRule::smooth_theta: return "smooth_theta";
+    case NearParallelRule::lateral_miss: return "lateral_miss";
+    }
+    return "?";
+}
+
+bool parse_rule(std::string const& s, NearParallelRule& r)
+{
+    for (NearParallelRule c : {NearParallelRule::exact, NearParallelRule::linear_theta, NearParallelRule::smooth_theta,
+                               NearParallelRule::lateral_miss})
+        if (s == rule_name(c))
+        {
+            r = c;
+            return true;
+        }
+    return false;
+}
+
+#define REAL(SEC, NAME, DEF, DOC, FIELD)                                                                              \
+    Key{SEC, NAME, Type::real, json(DEF), DOC, [](Settings& s, json const& v) { s.FIELD = v.get<double>(); },       \
+        [](Settings const& s) { return json(double(s.FIELD)); }}
+#define INT(SEC, NAME, DEF, DOC, FIELD)                                                                               \
+    Key{SEC, NAME, Type::integer, json(DEF), DOC,                                                                     \
+        [](Settings& s, json const& v) { s.FIELD = static_cast<decltype(s.FIELD)>(v.get<long long>()); },           \
+        [](Settings const& s) { return json(static_cast<long long>(s.FIELD)); }}
+
+std::vector<Key> const& keys()
+{
+    static std::vector<Key> const k = {
+        // --- scene ---------------------------------------------------------------------------
+        INT("scene", "n", 512, "number of rods N (>= 2)", scene.n),
+        REAL("scene", "alpha", 4.0, "aspect ratio alpha = l/d, the same for both species (>= 0; 0: spheres)", scene.alpha),
+        REAL("scene", "d_small", 1.0, "cap diameter of the first species (> 0)", scene.d_small),
+        REAL("scene", "d_large", 1.4, "cap diameter of the second species (> 0)", scene.d_large),
+        REAL("scene", "large_fraction", 0.5, "number fraction of the second species, in [0, 1]", scene.large_fraction),
+        REAL("scene", "phi", 0.65, "target volume fraction of the random start, in (0, 1); sets the cubic box edge",
+             scene.phi),
+        Key{"scene", "seed", Type::integer, json(1), "seed of the random start (integer >= 0, recorded)",
+            [](Settings& s, json const& v) { s.scene.seed = v.get<std::uint64_t>(); },
+            [](Settings const& s) { return json(s.scene.seed); }},
+        REAL("scene", "min_box_over_length", 3.0,
+             "the paper's finite-size rule: box edge >= this times the longest cylinder length l_max; lower it to "
+             "relax (the minimum-image limit edge/2 > l_max + d_max + skin is always enforced)",
+             min_box_over_length),
+        // --- contact -------------------------------------------------------------------------
+        REAL("contact", "k_n", 1.0, "normal spring constant (> 0)", params.contact.k_n),
+        REAL("contact", "c_n", 0.0, "normal damping (>= 0)", params.contact.c_n),
+        Key{"contact", "near_parallel_rule", Type::string, json("linear_theta"),
+            "near-parallel contact rule: exact | linear_theta (the paper's blend) | smooth_theta (C1 weight) | "
+            "lateral_miss (threshold on (l/2) sin theta)",
+            [](Settings& s, json const& v) {
+                NearParallelRule r{};
+                if (!parse_rule(v.get<std::string>(), r))
+                    throw ConfigError("contact.near_parallel_rule = \"" + v.get<std::string>() +
+                                      "\": must be one of exact, linear_theta, smooth_theta, lateral_miss");
+                s.params.contact.near_parallel.rule = r;
+            },
+            [](Settings const& s) { return json(rule_name(s.params.contact.near_parallel.rule)); }},
+        REAL("contact", "theta_thres", 0.1,
+             "threshold of the near-parallel rule: radians for *_theta rules (in (0, pi/2]), a length for "
+             "lateral_miss (> 0); ignored by exact",
+             params.contact.near_parallel.threshold),
+        // --- fire ----------------------------------------------------------------------------
+        INT("fire", "n_min", 5, "FIRE N_min: steps with P > 0 before dt grows (>= 0)", params.policy.n_min),
+        REAL("fire", "f_inc", 1.1, "FIRE dt growth factor (>= 1)", params.policy.f_inc),
+        REAL("fire", "f_dec", 0.5, "FIRE dt cut on P <= 0, in (0, 1)", params.policy.f_dec),
+        REAL("fire", "alpha_start", 0.1, "FIRE initial mixing alpha, in [0, 1)", params.policy.alpha_start),
+        REAL("fire", "f_alpha", 0.99, "FIRE alpha decay factor, in (0, 1]", params.policy.f_alpha),
+        REAL("fire", "dt_max", 0.2, "FIRE largest time step (>= run.dt)", params.policy.dt_max),
+        // --- run -----------------------------------------------------------------------------
+        REAL("run", "dt", 0.02, "initial time step, units of sqrt(m/k_n) (> 0)", params.dt),
+        REAL("run", "mass", 1.0, "mass of every rod (> 0)", params.mass),
+        REAL("run", "skin", 0.3, "Verlet-list skin, units of length (> 0)", params.skin),
+        INT("run", "max_steps", 2000000, "step cap; reaching it ends as not_converged (>= 1)", params.max_steps),
+        INT("run", "check_interval", 500, "steps between host checks = the stopping-rule window (>= 1)",
+            params.check_interval),
+        REAL("run", "energy_rel_tol", 1e-6, "paper's rule: relative change of E over a window below this (> 0)",
+             params.energy_rel_tol),
+        REAL("run", "ekin_tol", 1e-12, "paper's rule: E_kin/N below this (> 0)", params.ekin_tol),
+        REAL("run", "residual_tol", 1e-3,
+             "max|F| and max|tau| relative to the mean contact force (times the mean half-length) below this (> 0)",
+             params.residual_tol),
+        REAL("run", "energy_floor", 1e-16, "E/N below this ends as unjammed (>= 0)", params.energy_floor),
+        INT("run", "stall_checks", 40, "windows meeting the paper's rule but not the residuals before stalled (>= 1)",
+            params.stall_checks),
+        REAL("run", "dt_stall", 1e-6, "FIRE dt below this times run.dt ends as stalled, in (0, 1)", params.dt_stall),
+        REAL("run", "blowup_factor", 1e3, "E above this times its start ends as diverged (> 1)", params.blowup_factor),
+        // --- output --------------------------------------------------------------------------
+        Key{"output", "path", Type::string, json("packing.h5"), "HDF5 file of the packing (--output overrides)",
+            [](Settings& s, json const& v) { s.output_path = v.get<std::string>(); },
+            [](Settings const& s) { return json(s.output_path); }},
+        // --- checkpoint ----------------------------------------------------------------------
+        Key{"checkpoint", "path", Type::string, json(""), "checkpoint file; empty: <output.path>.ckpt",
+            [](Settings& s, json const& v) { s.checkpoint_path = v.get<std::string>(); },
+            [](Settings const& s) { return json(s.checkpoint_path); }},
+        INT("checkpoint", "every_steps", 10000,
+            "checkpoint boundary every this many steps, a multiple of run.check_interval; 0: none. The state is "
+            "made canonical at every boundary, so results depend on this value (not on every_seconds)",
+            checkpoint_every_steps),
+        REAL("checkpoint", "every_seconds", 0.0,
+             "if > 0, a boundary writes the file only when this many seconds passed since the last write (>= 0)",
+             checkpoint_every_seconds),
+        Key{"checkpoint", "keep", Type::boolean, json(false), "keep the checkpoint file after a finished run",
+            [](Settings& s, json const& v) { s.checkpoint_keep = v.get<bool>(); },
+            [](Settings const& s) { return json(s.checkpoint_keep); }},
+        // --- execution -----------------------------------------------------------------------
+        Key{"execution", "backend", Type::string, json("omp"), "backend (--backend overrides)",
+            [](Settings& s, json const& v) { s.backend = v.get<std::string>(); },
+            [](Settings const& s) { return json(s.backend); }},
+        INT("execution", "threads", 0, "threads (>= 0; 0: the backend's default; --threads overrides)", threads),
+    };
+    return k;
+}
+
+#undef REAL
+#undef INT
+
+std::vector<std::string> sections()
+{
+    std::vector<std::string> s;
+    for (auto const& k : keys())
+        if (std::find(s.begin(), s.end(), k.section) == s.end())
+            s.push_back(k.section);
+    return s;
+}
+
+std::size_t edit_distance(std::string const& a, std::string const& b)
+{
+    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j)
+        prev[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i)
+    {
+        cur[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j)
+            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        std::swap(prev, cur);
+    }
+    return prev[b.size()];
+}
+
+// Nearest known name to `word` among `candidates` (empty if nothing is close).
+std::string nearest(std::string const& word, std::vector<std::string> const& candidates)
+{
+    std::string best;
+    std::size_t bd = std::numeric_limits<std::size_t>::max();
+    for (auto const& c : candidates)
+    {
+        std::size_t const d = edit_distance(word, c);
+        if (d < bd)
+        {
+            bd = d;
+            best = c;
+        }
+    }
+    std::size_t const limit = std::max<std::size_t>(2, word.size() / 3);
+    return bd <= limit ? best : std::string();
+}
+
+std::string show(json const& v)
+{
+    std::string s = v.dump();
+    if (s.size() > 60)
+        s = s.substr(0, 57) + "...";
+    return s;
+}
+
+[[noreturn]] void fail(std::string const& field, json const& value, std::string const& why)
+{
+    throw ConfigError(field + " = " + show(value) + ": " + why);
+}
+
+void check_type(Key const& k, json const& v)
+{
+    bool ok = false;
+    switch (k.type)
+    {
+    case Type::integer:
+        if (v.is_number_integer())
+            ok = !(k.name == std::string("seed") && v.is_number_integer() && !v.is_number_unsigned() &&
+                   v.get<long long>() < 0);
+        else if (v.is_number_float())
+        {
+            double const d = v.get<double>();
+            ok = std::isfinite(d) && d == std::floor(d) && std::abs(d) < 9.0e15;
+        }
+        if (!ok)
+            fail(k.path(), v, std::string("must be an integer") + (k.name == std::string("seed") ? " >= 0" : ""));
+        break;
+    case Type::real:
+        if (!v.is_number() || !std::isfinite(v.get<double>()))
+            fail(k.path(), v, "must be a finite number");
+        break;
+    case Type::string:
+        if (!v.is_string())
+            fail(k.path(), v, "must be a string");
+        break;
+    case Type::boolean:
+        if (!v.is_boolean())
+            fail(k.path(), v, "must be true or false");
+        break;
+    }
+}
+
+json integral(json const& v)
+{
+    if (v.is_number_float())
+        return json(static_cast<long long>(v.get<double>()));
+    return v;
+}
+
+} // namespace
+
+void validate_settings(Settings const& s)
+{
+    auto const& sc = s.scene;
+    auto const& p = s.params;
+    auto const& f = p.policy;
+    auto const pi = scpack::geometry::pi;
+    if (sc.n < 2) fail("scene.n", sc.n, "need at least 2 rods");
+    if (!(sc.alpha >= 0)) fail("scene.alpha", sc.alpha, "must be >= 0");
+    if (!(sc.d_small > 0)) fail("scene.d_small", sc.d_small, "must be > 0");
+    if (!(sc.d_large > 0)) fail("scene.d_large", sc.d_large, "must be > 0");
+    if (!(sc.large_fraction >= 0 && sc.large_fraction <= 1))
+        fail("scene.large_fraction", sc.large_fraction, "must be in [0, 1]");
+    if (!(sc.phi > 0 && sc.phi < 1)) fail("scene.phi", sc.phi, "must be in (0, 1)");
+    if (!(s.min_box_over_length >= 0)) fail("scene.min_box_over_length", s.min_box_over_length, "must be >= 0");
+    if (!(p.contact.k_n > 0)) fail("contact.k_n", p.contact.k_n, "must be > 0");
+    if (!(p.contact.c_n >= 0)) fail("contact.c_n", p.contact.c_n, "must be >= 0");
+    auto const rule = p.contact.near_parallel.rule;
+    double const th = p.contact.near_parallel.threshold;
+    if (rule == NearParallelRule::linear_theta || rule == NearParallelRule::smooth_theta)
+    {
+        if (!(th > 0 && th <= pi / 2)) fail("contact.theta_thres", th, "must be in (0, pi/2] radians for this rule");
+    }
+    else if (rule == NearParallelRule::lateral_miss)
+    {
+        if (!(th > 0)) fail("contact.theta_thres", th, "must be > 0 (a length) for lateral_miss");
+    }
+    else if (!(th >= 0))
+        fail("contact.theta_thres", th, "must be >= 0");
+    if (f.n_min < 0) fail("fire.n_min", f.n_min, "must be >= 0");
+    if (!(f.f_inc >= 1)) fail("fire.f_inc", f.f_inc, "must be >= 1");
+    if (!(f.f_dec > 0 && f.f_dec < 1)) fail("fire.f_dec", f.f_dec, "must be in (0, 1)");
+    if (!(f.alpha_start >= 0 && f.alpha_start < 1)) fail("fire.alpha_start", f.alpha_start, "must be in [0, 1)");
+    if (!(f.f_alpha > 0 && f.f_alpha <= 1)) fail("fire.f_alpha", f.f_alpha, "must be in (0, 1]");
+    if (!(p.dt > 0)) fail("run.dt", p.dt, "must be > 0");
+    if (!(f.dt_max >= p.dt)) fail("fire.dt_max", f.dt_max, "must be >= run.dt = " + show(p.dt));
+    if (!(p.mass > 0)) fail("run.mass", p.mass, "must be > 0");
+    if (!(p.skin > 0)) fail("run.skin", p.skin, "must be > 0");
+    if (p.max_steps < 1) fail("run.max_steps", p.max_steps, "must be >= 1");
+    if (p.check_interval < 1) fail("run.check_interval", p.check_interval, "must be >= 1");
+    if (!(p.energy_rel_tol > 0)) fail("run.energy_rel_tol", p.energy_rel_tol, "must be > 0");
+    if (!(p.ekin_tol > 0)) fail("run.ekin_tol", p.ekin_tol, "must be > 0");
+    if (!(p.residual_tol > 0)) fail("run.residual_tol", p.residual_tol, "must be > 0");
+    if (!(p.energy_floor >= 0)) fail("run.energy_floor", p.energy_floor, "must be >= 0");
+    if (p.stall_checks < 1) fail("run.stall_checks", p.stall_checks, "must be >= 1");
+    if (!(p.dt_stall > 0 && p.dt_stall < 1)) fail("run.dt_stall", p.dt_stall, "must be in (0, 1)");
+    if (!(p.blowup_factor > 1)) fail("run.blowup_factor", p.blowup_factor, "must be > 1");
+    if (s.output_path.empty()) fail("output.path", s.output_path, "must not be empty");
+    {
+        std::error_code ec;
+        if (std::filesystem::is_directory(s.output_path, ec))
+            fail("output.path", s.output_path, "is a directory");
+        auto const dir = std::filesystem::path(s.output_path).parent_path();
+        if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
+            fail("output.path", s.output_path, "its directory does not exist");
+    }
+    if (s.checkpoint_every_steps < 0) fail("checkpoint.every_steps", s.checkpoint_every_steps, "must be >= 0");
+    if (s.checkpoint_every_steps % p.check_interval != 0)
+        fail("checkpoint.every_steps", s.checkpoint_every_steps,
+             "must be a multiple of run.check_interval = " + std::to_string(p.check_interval));
+    if (!(s.checkpoint_every_seconds >= 0))
+        fail("checkpoint.every_seconds", s.checkpoint_every_seconds, "must be >= 0");
+    if (!find_backend(s.backend)) fail("execution.backend", s.backend, "unknown backend; available: " + backend_names());
+    if (s.threads < 0) fail("execution.threads", s.threads, "must be >= 0");
+
+    // box: the same edge as init::random_packing
+    int const n_large = int(std::lround(sc.large_fraction * sc.n));
+    double solid = 0;
+    for (int i = 0; i < sc.n; ++i)
+    {
+        double const d = i < sc.n - n_large ? sc.d_small : sc.d_large;
+        solid += scpack::geometry::sc_volume(d, sc.alpha * d);
+    }
+    double const edge = std::cbrt(solid / sc.phi);
+    double d_max = 0;
+    if (n_large < sc.n) d_max = std::max(d_max, sc.d_small);
+    if (n_large > 0) d_max = std::max(d_max, sc.d_large);
+    double const l_max = sc.alpha * d_max;
+    double const reach = l_max + d_max + p.skin;
+    if (!(0.5 * edge > reach))
+    {
+        std::ostringstream os;
+        os << "box edge " << edge << " is below the minimum-image limit 2 (l_max + d_max + skin) = " << 2 * reach
+           << ": use more rods or a lower phi";
+        fail("scene.n", sc.n, os.str());
+    }
+    if (edge < s.min_box_over_length * l_max)
+    {
+        std::ostringstream os;
+        os << "box edge " << edge << " is below scene.min_box_over_length = " << s.min_box_over_length
+           << " times l_max = " << l_max << ": use more rods, or relax scene.min_box_over_length explicitly";
+        fail("scene.n", sc.n, os.str());
+    }
+}
+
+namespace
+{
+
+json resolved_json(Settings const& s)
+{
+    json j = json::object();
+    for (auto const& k : keys())
+        j[k.section][k.name] = k.get(s);
+    return j;
+}
+
+Settings default_settings()
+{
+    Settings s;
+    for (auto const& k : keys())
+        k.set(s, k.def);
+    return s;
+}
+
+} // namespace
+
+ParsedConfig parse_config(std::string const& text, std::string const& origin)
+{
+    json in;
+    try
+    {
+        in = json::parse(text);
+    }
+    catch (json::parse_error const& e)
+    {
+        std::string what = e.what();
+        auto const p = what.find("parse error");
+        throw ConfigError(origin + ": not valid JSON: " + (p == std::string::npos ? what : what.substr(p)));
+    }
+    if (!in.is_object())
+        throw ConfigError(origin + ": the config must be a JSON object, got " + show(in));
+    Settings s = default_settings();
+    auto const secs = sections();
+    std::vector<std::string> all_paths;
+    for (auto const& k : keys())
+        all_paths.push_back(k.path());
+    for (auto it = in.begin(); it != in.end(); ++it)
+    {
+        std::string const sec = it.key();
+        if (sec == "_doc")
+            continue;
+        if (std::find(secs.begin(), secs.end(), sec) == secs.end())
+        {
+            std::string hint = nearest(sec, secs);
+            if (hint.empty())
+            {
+                // a key put at the top level by mistake?
+                for (auto const& k : keys())
+                    if (sec == k.name)
+                        hint = k.path();
+            }
+            throw ConfigError("unknown section \"" + sec + "\"" +
+                              (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+        }
+        if (!it.value().is_object())
+            fail(sec, it.value(), "a section must be a JSON object");
+        for (auto kt = it.value().begin(); kt != it.value().end(); ++kt)
+        {
+            std::string const name = kt.key();
+            if (name == "_doc" || (name.size() > 5 && name.compare(name.size() - 5, 5, "__doc") == 0))
+                continue;
+            Key const* key = nullptr;
+            std::vector<std::string> here;
+            for (auto const& k : keys())
+                if (sec == k.section)
+                {
+                    here.push_back(k.name);
+                    if (name == k.name)
+                        key = &k;
+                }
+            if (!key)
+            {
+                std::string hint = nearest(name, here);
+                if (!hint.empty())
+                    hint = sec + "." + hint;
+                else
+                {
+                    std::vector<std::string> names;
+                    for (auto const& k : keys())
+                        names.push_back(k.name);
+                    std::string const other = nearest(name, names);
+                    for (auto const& k : keys())
+                        if (!other.empty() && other == k.name)
+                            hint = k.path();
+                }
+                throw ConfigError("unknown key \"" + sec + "." + name + "\"" +
+                                  (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+            }
+            check_type(*key, kt.value());
+            key->set(s, key->type == Type::integer ? integral(kt.value()) : kt.value());
+        }
+    }
+    validate_settings(s);
+    ParsedConfig pc;
+    pc.settings = s;
+    pc.given = in.dump(2);
+    pc.resolved = resolved_json(s).dump(2);
+    return pc;
+}
+
+std::string resolved_config(Settings const& s) { return resolved_json(s).dump(2); }
+
+std::string default_config(bool with_doc)
+{
+    json j = resolved_json(default_settings());
+    if (with_doc)
+    {
+        j["_doc"] = "sc_jam config. Every key is optional (missing keys take these defaults); unknown keys are "
+                    "errors. \"_doc\" objects and \"*__doc\" keys are ignored.";
+        for (auto const& k : keys())
+            j[k.section]["_doc"][k.name] = k.doc;
+    }
+    return j.dump(2);
+}
+
+std::string config_reference_markdown()
+{
+    std::ostringstream os;
+    os << "| key | type | default | meaning |\n|---|---|---|---|\n";
+    for (auto const& k : keys())
+        os << "| `" << k.path() << "` | " << type_name(k.type) << " | `" << k.def.dump() << "` | " << k.doc << " |\n";
+    return os.str();
+}
+
+std::string config_reference_text()
+{
+    std::ostringstream os;
+    os << "Config keys (JSON object of sections; every key optional):\n";
+    for (auto const& k : keys())
+        os << "  " << k.path() << " (" << type_name(k.type) << ", default " << k.def.dump() << ")\n      " << k.doc
+           << "\n";
+    return os.str();
+}
+
+} // namespace scjam

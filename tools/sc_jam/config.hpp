@@ -1,0 +1,42 @@
+#pragma once
+// sc_jam's JSON configuration: the table of keys (type, default, doc), parsing with full
+// validation, and the default config with its documentation.
+
+#include <stdexcept>
+#include <string>
+
+#include "settings.hpp"
+
+namespace scjam
+{
+
+// A bad config: `what()` is one line naming the field and the value. sc_jam exits with 2.
+struct ConfigError : std::runtime_error
+{
+    using std::runtime_error::runtime_error;
+};
+
+struct ParsedConfig
+{
+    Settings settings;
+    std::string given;    // the config as given (JSON text, "{}" for the built-in default)
+    std::string resolved; // every key with its value, defaults filled in (JSON text)
+};
+
+// Parse and validate a config (JSON text). `origin` names it in messages.
+ParsedConfig parse_config(std::string const& text, std::string const& origin);
+
+// The complete default config; with_doc adds a "_doc" object to each section.
+std::string default_config(bool with_doc);
+
+// A markdown table of every key (for the README), and the --help epilog.
+std::string config_reference_markdown();
+std::string config_reference_text();
+
+// The resolved config of settings (JSON text).
+std::string resolved_config(Settings const& s);
+
+// Re-check settings changed after parsing (command-line overrides); throws ConfigError.
+void validate_settings(Settings const& s);
+
+} // namespace scjam

@@ -1,0 +1,265 @@
+#pragma once
+// Thin RAII helpers over the HDF5 C API (only calls present in HDF5 1.10). Used by sc_jam's
+// writer/reader and by the tool tests' own readers; nothing here knows about scpack.
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace scjam::h5
+{
+
+struct Error : std::runtime_error
+{
+    using std::runtime_error::runtime_error;
+};
+
+// One owned hid_t with its close function.
+class Handle
+{
+  public:
+    Handle() = default;
+    Handle(hid_t id, herr_t (*close)(hid_t), std::string const& what) : id_(id), close_(close)
+    {
+        if (id_ < 0)
+            throw Error("HDF5: " + what + " failed");
+    }
+    Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+    Handle& operator=(Handle&& o) noexcept
+    {
+        if (this != &o)
+        {
+            reset();
+            id_ = o.id_;
+            close_ = o.close_;
+            o.id_ = -1;
+        }
+        return *this;
+    }
+    Handle(Handle const&) = delete;
+    Handle& operator=(Handle const&) = delete;
+    ~Handle() { reset(); }
+    void reset()
+    {
+        if (id_ >= 0 && close_)
+            close_(id_);
+        id_ = -1;
+    }
+    operator hid_t() const { return id_; }
+    hid_t id() const { return id_; }
+
+  private:
+    hid_t id_ = -1;
+    herr_t (*close_)(hid_t) = nullptr;
+};
+
+inline void check(herr_t r, std::string const& what)
+{
+    if (r < 0)
+        throw Error("HDF5: " + what + " failed");
+}
+
+// Silence HDF5's own error stack printing (we report our own messages).
+inline void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+inline Handle create_file(std::string const& path)
+{
+    return Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create " + path);
+}
+inline Handle open_file(std::string const& path)
+{
+    return Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path);
+}
+inline Handle create_group(hid_t loc, std::string const& name)
+{
+    return Handle(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create group " + name);
+}
+inline Handle open_group(hid_t loc, std::string const& name)
+{
+    return Handle(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), H5Gclose, "open group " + name);
+}
+
+// True if every component of the path exists (H5Lexists needs the parents to exist).
+inline bool exists(hid_t loc, std::string const& path)
+{
+    std::string part;
+    std::size_t pos = 0;
+    while (pos <= path.size())
+    {
+        std::size_t const next = path.find('/', pos);
+        std::size_t const end = next == std::string::npos ? path.size() : next;
+        part = path.substr(0, end);
+        if (!part.empty() && part != "/" && H5Lexists(loc, part.c_str(), H5P_DEFAULT) <= 0)
+            return false;
+        if (next == std::string::npos)
+            break;
+        pos = next + 1;
+    }
+    return true;
+}
+
+template <class T> struct Types;
+template <> struct Types<double>
+{
+    static hid_t mem() { return H5T_NATIVE_DOUBLE; }
+    static hid_t file() { return H5T_IEEE_F64LE; }
+};
+template <> struct Types<int>
+{
+    static hid_t mem() { return H5T_NATIVE_INT; }
+    static hid_t file() { return H5T_STD_I32LE; }
+};
+template <> struct Types<long long>
+{
+    static hid_t mem() { return H5T_NATIVE_LLONG; }
+    static hid_t file() { return H5T_STD_I64LE; }
+};
+
+// Dataset of shape `dims` (empty dims: a scalar).
+template <class T> void write(hid_t loc, std::string const& name, T const* data, std::vector<hsize_t> const& dims)
+{
+    Handle space = dims.empty() ? Handle(H5Screate(H5S_SCALAR), H5Sclose, "scalar space")
+                                : Handle(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose, "space");
+    Handle ds(H5Dcreate2(loc, name.c_str(), Types<T>::file(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+              "create dataset " + name);
+    hsize_t n = 1;
+    for (auto d : dims)
+        n *= d;
+    if (n > 0)
+        check(H5Dwrite(ds, Types<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+}
+template <class T> void write(hid_t loc, std::string const& name, std::vector<T> const& v)
+{
+    write(loc, name, v.data(), {hsize_t(v.size())});
+}
+template <class T> void write_scalar(hid_t loc, std::string const& name, T v) { write(loc, name, &v, {}); }
+
+inline Handle vlen_string_type()
+{
+    Handle t(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+    check(H5Tset_size(t, H5T_VARIABLE), "string size");
+    check(H5Tset_cset(t, H5T_CSET_UTF8), "string cset");
+    return t;
+}
+
+inline void write_string(hid_t loc, std::string const& name, std::string const& s)
+{
+    Handle t = vlen_string_type();
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+    Handle ds(H5Dcreate2(loc, name.c_str(), t, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+              "create dataset " + name);
+    char const* p = s.c_str();
+    check(H5Dwrite(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p), "write " + name);
+}
+
+inline void attr_string(hid_t loc, std::string const& name, std::string const& s)
+{
+    Handle t = vlen_string_type();
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+    Handle a(H5Acreate2(loc, name.c_str(), t, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, "create attribute " + name);
+    char const* p = s.c_str();
+    check(H5Awrite(a, t, &p), "write attribute " + name);
+}
+template <class T> void attr(hid_t loc, std::string const& name, T v)
+{
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+    Handle a(H5Acreate2(loc, name.c_str(), Types<T>::file(), space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+             "create attribute " + name);
+    check(H5Awrite(a, Types<T>::mem(), &v), "write attribute " + name);
+}
+
+// --- reading -----------------------------------------------------------------------------
+inline std::vector<hsize_t> shape(hid_t loc, std::string const& path)
+{
+    Handle ds(H5Dopen2(loc, path.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + path);
+    Handle space(H5Dget_space(ds), H5Sclose, "space of " + path);
+    int const rank = H5Sget_simple_extent_ndims(space);
+    std::vector<hsize_t> dims(rank > 0 ? std::size_t(rank) : 0);
+    if (rank > 0)
+        H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+    return dims;
+}
+
+template <class T> std::vector<T> read(hid_t loc, std::string const& path, std::vector<hsize_t>* dims_out = nullptr)
+{
+    std::vector<hsize_t> const dims = shape(loc, path);
+    hsize_t n = 1;
+    for (auto d : dims)
+        n *= d;
+    std::vector<T> v(n);
+    Handle ds(H5Dopen2(loc, path.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + path);
+    if (n > 0)
+        check(H5Dread(ds, Types<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "read " + path);
+    if (dims_out)
+        *dims_out = dims;
+    return v;
+}
+template <class T> T read_scalar(hid_t loc, std::string const& path)
+{
+    std::vector<T> v = read<T>(loc, path);
+    if (v.size() != 1)
+        throw Error("HDF5: " + path + " is not a scalar");
+    return v[0];
+}
+
+inline std::string read_string(hid_t loc, std::string const& path)
+{
+    Handle ds(H5Dopen2(loc, path.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + path);
+    Handle t = vlen_string_type();
+    char* p = nullptr;
+    check(H5Dread(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p), "read " + path);
+    std::string s = p ? p : "";
+    H5free_memory(p);
+    return s;
+}
+
+inline std::string read_attr_string(hid_t loc, std::string const& obj, std::string const& name)
+{
+    Handle a(H5Aopen_by_name(loc, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+             "open attribute " + obj + "@" + name);
+    Handle t = vlen_string_type();
+    char* p = nullptr;
+    check(H5Aread(a, t, &p), "read attribute " + name);
+    std::string s = p ? p : "";
+    H5free_memory(p);
+    return s;
+}
+
+template <class T> T read_attr(hid_t loc, std::string const& obj, std::string const& name)
+{
+    Handle a(H5Aopen_by_name(loc, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+             "open attribute " + obj + "@" + name);
+    T v{};
+    check(H5Aread(a, Types<T>::mem(), &v), "read attribute " + name);
+    return v;
+}
+
+// Raw bytes of a dataset in its native type (for bit-for-bit comparisons).
+inline std::vector<unsigned char> read_raw(hid_t loc, std::string const& path, std::vector<hsize_t>* dims_out = nullptr)
+{
+    std::vector<hsize_t> const dims = shape(loc, path);
+    hsize_t n = 1;
+    for (auto d : dims)
+        n *= d;
+    Handle ds(H5Dopen2(loc, path.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + path);
+    Handle ft(H5Dget_type(ds), H5Tclose, "type of " + path);
+    if (H5Tis_variable_str(ft) > 0)
+    {
+        std::string const s = read_string(loc, path);
+        if (dims_out)
+            *dims_out = dims;
+        return {s.begin(), s.end()};
+    }
+    Handle nt(H5Tget_native_type(ft, H5T_DIR_ASCEND), H5Tclose, "native type of " + path);
+    std::vector<unsigned char> v(std::size_t(n) * H5Tget_size(nt));
+    if (n > 0)
+        check(H5Dread(ds, nt, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "read " + path);
+    if (dims_out)
+        *dims_out = dims;
+    return v;
+}
+
+} // namespace scjam::h5

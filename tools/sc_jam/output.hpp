@@ -1,0 +1,29 @@
+#pragma once
+// sc_jam's HDF5 files: the packing (layout in README.md, "HDF5 layout") and the checkpoint.
+// Both are written atomically: a temporary file in the same directory, renamed into place.
+
+#include <string>
+
+#include "settings.hpp"
+
+namespace scjam
+{
+
+struct Provenance
+{
+    std::string scpack_version, git_revision, backend, device, host, date, command_line;
+    int threads = 0;
+};
+
+Provenance make_provenance(Outcome const* o, Settings const& s, std::string const& command_line);
+
+void write_packing(std::string const& path, Outcome const& o, Settings const& s, std::string const& config_given,
+                   std::string const& config_resolved, Provenance const& prov);
+
+void write_checkpoint(std::string const& path, Checkpoint const& c, std::string const& config_given,
+                      std::string const& config_resolved, Provenance const& prov);
+
+// Read a checkpoint; the config strings are those stored in it.
+Checkpoint read_checkpoint(std::string const& path, std::string& config_given, std::string& config_resolved);
+
+} // namespace scjam

@@ -1,0 +1,66 @@
+#pragma once
+// Plain structs between sc_jam's front end (CLI11, JSON, HDF5) and the backend-templated run
+// (run.hpp). Nothing here depends on JSON, HDF5 or CLI11, so a backend translation unit
+// (run_omp.cpp, run_thrust_omp.cpp, run_cuda.cu) compiles with scpack alone.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scpack/init/random_packing.hpp"
+#include "scpack/kernels/contacts.hpp"
+#include "scpack/minimize/minimizer.hpp"
+#include "scpack/observables/contact_stats.hpp"
+#include "scpack/packing.hpp"
+
+namespace scjam
+{
+
+// Every setting of one run, resolved (defaults filled in) and validated.
+struct Settings
+{
+    scpack::init::RandomPackingSpec scene{};
+    double min_box_over_length = 3.0;
+    scpack::minimize::MinimizeParams<double> params{};
+    std::string output_path = "packing.h5";
+    std::string checkpoint_path;          // empty: "<output>.ckpt"
+    long long checkpoint_every_steps = 0; // 0: no checkpoints
+    double checkpoint_every_seconds = 0;  // 0: every boundary is written
+    bool checkpoint_keep = false;
+    std::string backend = "omp";
+    int threads = 0; // 0: the backend's default
+};
+
+// Minimiser state saved in a checkpoint, enough to continue bit-identically.
+struct Checkpoint
+{
+    scpack::Packing<double> packing; // with velocities and angular momenta
+    scpack::minimize::ResumeState<double> resume{};
+    double wall_seconds_before = 0;  // wall time of the earlier sessions
+    long long rebuilds_before = 0;
+    long long sessions_before = 0;   // sessions that ran before this checkpoint's writer ended
+};
+
+struct Hooks
+{
+    std::function<void(scpack::minimize::Progress const&)> progress;
+    std::function<void(Checkpoint const&)> write_checkpoint; // at checkpoint boundaries
+    Checkpoint const* resume = nullptr;                      // continue from this state
+};
+
+struct Outcome
+{
+    scpack::minimize::MinimizeResult result;
+    scpack::Packing<double> packing;
+    std::vector<scpack::kernels::ContactRecord<double>> contacts;       // model's rule
+    std::vector<scpack::kernels::ContactRecord<double>> contacts_exact; // exact geometry
+    scpack::observables::PackingObservables obs, obs_exact;
+    std::vector<scpack::Vec3<double>> axis;
+    double wall_seconds_total = 0; // all sessions
+    long long sessions = 1;
+    long long checkpoints_written = 0;
+    std::string backend_name, device;
+    int threads = 0;
+};
+
+} // namespace scjam
