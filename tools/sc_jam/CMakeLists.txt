@@ -18,14 +18,15 @@ if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
   endif()
 endif()
 
-# The front end: CLI, JSON config, HDF5 output. Backend translation units (run_<name>.cpp)
-# see only settings.hpp / run.hpp and scpack.
-add_library(sc_jam_front STATIC config.cpp output.cpp backends.cpp)
+# Everything but main(): the config (JSON), the HDF5 files, the backend registry and one
+# translation unit per backend (run_<name>.cpp/.cu, which see only settings.hpp, run.hpp and
+# scpack). Add a backend: its run_<name> source here and SCJAM_HAVE_<NAME>=1 on backends.cpp.
+add_library(sc_jam_front STATIC config.cpp output.cpp backends.cpp run_omp.cpp)
 target_include_directories(sc_jam_front PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(sc_jam_front PUBLIC scpack::core ${HDF5_C_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(sc_jam_front PUBLIC scpack::scpack ${HDF5_C_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(sc_jam_front PRIVATE SCJAM_GIT_REVISION="${SCJAM_GIT_REVISION}")
 
-add_executable(sc_jam main.cpp run_omp.cpp)
+add_executable(sc_jam main.cpp)
 target_link_libraries(sc_jam PRIVATE sc_jam_front scpack::scpack nlohmann_json::nlohmann_json)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sc_jam PRIVATE CLI11::CLI11)

@@ -20,7 +20,7 @@ namespace scjam
 namespace
 {
 
-using json = nlohmann::json;
+using json = nlohmann::ordered_json;
 using scpack::geometry::NearParallelRule;
 
 enum class Type

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.24)
+project(scpack_consumer LANGUAGES CXX)
+find_package(scpack 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE scpack::scpack)
