@@ -65,7 +65,7 @@ template <class Backend> Outcome run_jam(Backend backend, Settings const& s, Hoo
         if (!hooks.write_checkpoint || (s.checkpoint_every_seconds > 0 && el - last_write < s.checkpoint_every_seconds))
             return;
         c.wall_seconds_before = wall_before + el;
-        c.sessions_before = out.sessions - 1;
+        c.sessions_before = out.sessions; // sessions so far, this one included
         c.rebuilds_before = rebuilds_before; // the current session's count is not exposed mid-run
         hooks.write_checkpoint(c);
         last_write = el;

@@ -38,7 +38,7 @@ struct Checkpoint
     scpack::minimize::ResumeState<double> resume{};
     double wall_seconds_before = 0;  // wall time of the earlier sessions
     long long rebuilds_before = 0;
-    long long sessions_before = 0;   // sessions that ran before this checkpoint's writer ended
+    long long sessions_before = 0;   // sessions so far, the writer included
 };
 
 struct Hooks
