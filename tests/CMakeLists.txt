@@ -19,6 +19,8 @@ set(SCPACK_CORE_TESTS
 set(SCPACK_BACKEND_TESTS
   test_minimize.cpp
   test_forces.cpp
+  test_neighbors.cpp
+  test_pressure.cpp
 )
 
 foreach(src IN LISTS SCPACK_CORE_TESTS)

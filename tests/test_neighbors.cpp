@@ -1,0 +1,173 @@
+// Neighbour list (cell grid + Verlet list with skin, rebuilt on the device during FIRE):
+// the contacts the engine finds must be exactly those of an all-pairs O(N^2) search written
+// here (brute-force minimum image over the lattice images, closest points, the same
+// near-parallel rule), after construction, after many FIRE steps with rebuilds, and in a
+// Lees-Edwards (tilted) box; the per-rod forces must equal an all-pairs force sum.
+#include "catch_compat.hpp"
+
+#include <cmath>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "harness/test_backend.hpp"
+#include "scpack/scpack.hpp"
+
+using namespace scpack;
+
+namespace
+{
+// Nearest image over (-1..1)^3 lattice shifts of H = L [[1, g, 0], [0, 1, 0], [0, 0, 1]] of
+// the separation of two wrapped centres (both in the primary cell: the nearest image of their
+// difference is one of these shifts for |gamma| <= 0.5).
+Vec3<double> brute_image(double L, double g, Vec3<double> dr)
+{
+    Vec3<double> best = dr;
+    double bn = 1e300;
+    for (int a = -2; a <= 2; ++a)
+        for (int b = -1; b <= 1; ++b)
+            for (int c = -1; c <= 1; ++c)
+            {
+                Vec3<double> const r = dr - Vec3<double>{L * (a + g * b), L * b, L * c};
+                double const n2 = norm2(r);
+                if (n2 < bn)
+                {
+                    bn = n2;
+                    best = r;
+                }
+            }
+    return best;
+}
+
+struct AllPairs
+{
+    std::set<std::pair<int, int>> pairs;
+    std::set<std::pair<int, int>> marginal; // |r| within 1e-9 of d_ij: either answer is right
+    std::vector<Vec3<double>> force, torque;
+};
+
+AllPairs all_pairs(Packing<double> const& p, contact::ContactParams<double> const& cp)
+{
+    std::size_t const n = p.size();
+    AllPairs out;
+    out.force.assign(n, {0, 0, 0});
+    out.torque.assign(n, {0, 0, 0});
+    std::vector<Vec3<double>> axis(n);
+    for (std::size_t i = 0; i < n; ++i)
+        axis[i] = body_axis(normalized(p.quat[i]));
+    double const L = p.box.edge, g = p.box.strain;
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j)
+        {
+            Vec3<double> const r0 = brute_image(L, g, p.pos[i] - p.pos[j]);
+            double const hi = 0.5 * p.length[i], hj = 0.5 * p.length[j];
+            double const dij = 0.5 * (p.diam[i] + p.diam[j]);
+            if (norm(r0) > hi + hj + dij + 1e-9)
+                continue;
+            auto const c = geometry::closest_approach(r0, axis[i], hi, axis[j], hj, cp.near_parallel);
+            double const dist = std::sqrt(c.dist2);
+            if (std::abs(dist - dij) < 1e-9)
+                out.marginal.insert({int(i), int(j)});
+            if (dist >= dij)
+                continue;
+            out.pairs.insert({int(i), int(j)});
+            Vec3<double> const nrm = geometry::contact_normal(c.r, dist, axis[i], axis[j]);
+            Vec3<double> const f = (cp.k_n * (dij - dist)) * nrm;
+            out.force[i] += f;
+            out.force[j] -= f;
+            out.torque[i] += cross(c.s * axis[i], f);
+            out.torque[j] -= cross(c.t * axis[j], f);
+        }
+    return out;
+}
+
+template <class M> void compare_with_all_pairs(M& m, char const* stage)
+{
+    INFO(stage);
+    Packing<double> const p = m.packing();
+    AllPairs const ref = all_pairs(p, m.params().contact);
+    auto const contacts = m.contacts();
+    std::set<std::pair<int, int>> found;
+    for (auto const& c : contacts)
+    {
+        REQUIRE(c.i < c.j);
+        REQUIRE(found.insert({c.i, c.j}).second); // each pair once
+    }
+    REQUIRE(ref.pairs.size() > p.size() / 4); // a scene with contacts to find
+    std::size_t missing = 0, extra = 0;
+    for (auto const& q : ref.pairs)
+        if (!found.count(q) && !ref.marginal.count(q))
+            ++missing;
+    for (auto const& q : found)
+        if (!ref.pairs.count(q) && !ref.marginal.count(q))
+            ++extra;
+    INFO("all-pairs contacts " << ref.pairs.size() << ", engine " << found.size());
+    CHECK(missing == 0);
+    CHECK(extra == 0);
+    std::vector<Vec3<double>> F, T;
+    m.forces(F, T);
+    double fmax = 0, df = 0, dt = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        fmax = std::max(fmax, norm(ref.force[i]));
+        df = std::max(df, norm(F[i] - ref.force[i]));
+        dt = std::max(dt, norm(T[i] - ref.torque[i]));
+    }
+    INFO("max |F| " << fmax << ", max |dF| " << df << ", max |dtau| " << dt);
+    CHECK(df < 1e-10 * (1 + fmax));
+    CHECK(dt < 1e-10 * (1 + fmax) * p.max_length());
+}
+
+// largest displacement of a backbone point between two configurations (same box)
+double max_backbone_move(Packing<double> const& a, Packing<double> const& b)
+{
+    double m = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        Vec3<double> const dr = a.box.min_image(a.pos[i] - b.pos[i]);
+        Vec3<double> const du = body_axis(normalized(a.quat[i])) - body_axis(normalized(b.quat[i]));
+        m = std::max(m, norm(dr) + 0.5 * double(a.length[i]) * norm(du));
+    }
+    return m;
+}
+
+void run_scene(init::RandomPackingSpec const& spec, long long steps)
+{
+    Packing<double> const p0 = init::random_packing(spec);
+    minimize::MinimizeParams<double> prm;
+    minimize::Minimizer<TestBackend> m(make_test_backend(), p0, prm);
+    REQUIRE(m.pair_reach() < m.box().max_min_image_reach());
+    compare_with_all_pairs(m, "after construction");
+    m.run_steps(steps);
+    Packing<double> const p1 = m.packing();
+    double const moved = max_backbone_move(p0, p1);
+    INFO("largest backbone move " << moved << " (skin " << prm.skin << ")");
+    REQUIRE(moved > prm.skin); // the list must have been rebuilt on the way
+    compare_with_all_pairs(m, "after FIRE steps with rebuilds");
+    m.shear(0.27);
+    compare_with_all_pairs(m, "after an affine shear to gamma = 0.27 (tilted cell grid)");
+    m.run_steps(steps / 2);
+    compare_with_all_pairs(m, "after FIRE steps in the sheared box");
+}
+} // namespace
+
+TEST_CASE("neighbour list finds every contact: alpha = 4, bidisperse", "[neighbors]")
+{
+    init::RandomPackingSpec s;
+    s.n = 500;
+    s.alpha = 4;
+    s.phi = 0.65; // jammed; edge ~ 17.4: 0.48 of it above l_max + d_max + skin = 7.3 at gamma 0.27
+    s.seed = 3;
+    run_scene(s, 400);
+}
+
+TEST_CASE("neighbour list finds every contact: long rods alpha = 20", "[neighbors]")
+{
+    init::RandomPackingSpec s;
+    s.n = 500;
+    s.alpha = 20;
+    s.d_small = s.d_large = 1.0; // monodisperse: l = 20
+    s.phi = 0.09; // edge ~ 44.9 ~ 2 rod lengths: 0.48 of it above l + d + skin = 21.3 at gamma 0.27
+    s.seed = 4;
+    run_scene(s, 30); // unjammed: most contacts are gone after ~ 100 steps
+}
