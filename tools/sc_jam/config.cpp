@@ -157,8 +157,8 @@ std::vector<Key> const& keys()
             [](Settings& s, json const& v) { s.checkpoint_path = v.get<std::string>(); },
             [](Settings const& s) { return json(s.checkpoint_path); }},
         INT("checkpoint", "every_steps", 10000,
-            "checkpoint boundary every this many steps, a multiple of run.check_interval; 0: none. The state is "
-            "made canonical at every boundary, so results depend on this value (not on every_seconds)",
+            "checkpoint boundary every this many steps, a multiple of run.check_interval; 0: none. Results do "
+            "not depend on it (resume is bit-exact)",
             checkpoint_every_steps),
         REAL("checkpoint", "every_seconds", 0.0,
              "if > 0, a boundary writes the file only when this many seconds passed since the last write (>= 0)",

@@ -296,7 +296,7 @@ void write_checkpoint(std::string const& path, Checkpoint const& c, std::string 
         h5::write_scalar(g, "energy_start", c.resume.energy_start);
         h5::write_scalar<int>(g, "stall_count", c.resume.stall_count);
         h5::write_scalar(g, "wall_seconds_before", c.wall_seconds_before);
-        h5::write_scalar<long long>(g, "rebuilds_before", c.rebuilds_before);
+        h5::write_scalar<long long>(g, "rebuilds", c.resume.rebuilds);
         h5::write_scalar<long long>(g, "sessions_before", c.sessions_before);
         write_config_and_provenance(f, config_given, config_resolved, prov);
     });
@@ -346,7 +346,7 @@ Checkpoint read_checkpoint(std::string const& path, std::string& config_given, s
     c.resume.energy_start = h5::read_scalar<double>(f, "/checkpoint/energy_start");
     c.resume.stall_count = h5::read_scalar<int>(f, "/checkpoint/stall_count");
     c.wall_seconds_before = h5::read_scalar<double>(f, "/checkpoint/wall_seconds_before");
-    c.rebuilds_before = h5::read_scalar<long long>(f, "/checkpoint/rebuilds_before");
+    c.resume.rebuilds = h5::read_scalar<long long>(f, "/checkpoint/rebuilds");
     c.sessions_before = h5::read_scalar<long long>(f, "/checkpoint/sessions_before");
     config_given = h5::read_string(f, "/config/given");
     config_resolved = h5::read_string(f, "/config/resolved");

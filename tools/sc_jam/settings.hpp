@@ -37,7 +37,6 @@ struct Checkpoint
     scpack::Packing<double> packing; // with velocities and angular momenta
     scpack::minimize::ResumeState<double> resume{};
     double wall_seconds_before = 0;  // wall time of the earlier sessions
-    long long rebuilds_before = 0;
     long long sessions_before = 0;   // sessions so far, the writer included
 };
 

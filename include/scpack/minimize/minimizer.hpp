@@ -10,7 +10,7 @@
 //
 // Backend requirements (see backends/scpack/backends/openmp.hpp for the reference):
 //   template <class T> using vector;  T* data(vector<T>&);  void resize(vector<T>&, size_t);
-//   for_each(n, f);  transform_reduce_into(n, f, init, op, T* out);
+//   for_each(n, f);  for_each_grouped(n, f) (see kernels/pair_forces.hpp);  transform_reduce_into(n, f, init, op, T* out);
 //   upload(std::vector<T> const&, vector<T>&);  download(vector<T> const&, std::vector<T>&);
 //   read(T const*) -> T;  write(T*, T);  copy(vector<T> const&, vector<T>&);
 //   run_steps(count, key, step);  name(), device()
@@ -77,6 +77,7 @@ template <class Real> struct ResumeState
     double energy_at_last_check = -1; // < 0: no check yet
     double energy_start = -1;
     int stall_count = 0;
+    long long rebuilds = 0;
 };
 
 template <class Backend, class Real = double, class Policy = Fire<Real>> class Minimizer
@@ -98,6 +99,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
 
     Backend const& backend() const { return be_; }
     Params const& params() const { return prm_; }
+    void set_max_steps(long long s) { prm_.max_steps = s; }
     std::size_t size() const { return n_; }
     box::PeriodicBox<Real> const& box() const { return box_; }
 
@@ -114,6 +116,8 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
             resume_.energy_start = double(be_.read(be_.data(fire_)).energy);
         // a configuration without overlaps is unjammed before any step
         FireState<Real> fs = be_.read(be_.data(fire_));
+        // on_check(*this) runs after each check window's decisions, when the run goes on:
+        // resume_state() there is a clean checkpoint.
         while (true)
         {
             if (double(fs.energy) / double(n) < double(prm_.energy_floor))
@@ -131,60 +135,17 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
             int const batch = int(std::min<long long>(prm_.check_interval, prm_.max_steps - fs.step));
             run_batch(batch);
             fs = be_.read(be_.data(fire_));
-            double const e = double(fs.energy);
-            double const e_prev = resume_.energy_at_last_check;
-            resume_.energy_at_last_check = e;
             if (progress)
             {
                 double const el = std::chrono::duration<double>(clock::now() - t0).count();
-                progress({fs.step, e / double(n), double(fs.ekin) / double(n), std::sqrt(double(fs.max_force2)),
-                          double(fs.dt), el});
+                progress({fs.step, double(fs.energy) / double(n), double(fs.ekin) / double(n),
+                          std::sqrt(double(fs.max_force2)), double(fs.dt), el});
             }
-            if (!std::isfinite(e) || !std::isfinite(double(fs.max_force2)) || !std::isfinite(double(fs.max_torque2)))
-            {
-                res.status = Status::diverged;
-                res.message = "non-finite energy or force: the time step is far too large or the input is broken";
+            if (check_stop(fs, res))
                 break;
-            }
-            if (resume_.energy_start > 0 && e > double(prm_.blowup_factor) * resume_.energy_start)
-            {
-                std::ostringstream os;
-                os << "energy grew from " << resume_.energy_start << " to " << e << ": the dynamics diverged";
-                res.status = Status::diverged;
-                res.message = os.str();
-                break;
-            }
-            if (e / double(n) < double(prm_.energy_floor))
-                continue; // reported as unjammed at the top of the loop (before dt: with no
-                          // contacts left P = 0 and FIRE halves dt every step)
-            if (double(fs.dt) < double(prm_.dt_stall) * double(prm_.dt))
-            {
-                res.status = Status::stalled;
-                res.message = "FIRE time step collapsed";
-                break;
-            }
-            bool const paper_criterion = e_prev > 0 && std::abs(e - e_prev) < double(prm_.energy_rel_tol) * e_prev &&
-                                         double(fs.ekin) / double(n) < double(prm_.ekin_tol);
+            // every decision of this check is made: the state is a clean resume point
             if (on_check)
                 on_check(*this);
-            if (!paper_criterion)
-            {
-                resume_.stall_count = 0;
-                continue;
-            }
-            fill_residuals(fs, res);
-            if (res.residual_force < double(prm_.residual_tol) && res.residual_torque < double(prm_.residual_tol))
-            {
-                res.status = Status::converged;
-                res.message = "paper's criterion and force/torque residuals met";
-                break;
-            }
-            if (++resume_.stall_count >= prm_.stall_checks)
-            {
-                res.status = Status::stalled;
-                res.message = "energy and kinetic energy settled but force/torque residuals did not drop";
-                break;
-            }
         }
         fs = be_.read(be_.data(fire_));
         fill_residuals(fs, res);
@@ -193,10 +154,63 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         res.ekin = double(fs.ekin);
         res.dt = double(fs.dt);
         res.resets = fs.resets;
-        res.rebuilds = be_.read(be_.data(flags_) + 1);
+        res.rebuilds = rebuilds();
         res.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
         res.steps_per_second = res.wall_seconds > 0 ? double(fs.step - step0) / res.wall_seconds : 0;
         return res;
+    }
+
+    // The stopping rules, applied once per check window; true when the run ends (res filled).
+    bool check_stop(FireState<Real> const& fs, MinimizeResult& res)
+    {
+        double const n = double(n_);
+        double const e = double(fs.energy);
+        double const e_prev = resume_.energy_at_last_check;
+        resume_.energy_at_last_check = e;
+        if (!std::isfinite(e) || !std::isfinite(double(fs.max_force2)) || !std::isfinite(double(fs.max_torque2)))
+        {
+            res.status = Status::diverged;
+            res.message = "non-finite energy or force: the time step is far too large or the input is broken";
+            return true;
+        }
+        if (resume_.energy_start > 0 && e > double(prm_.blowup_factor) * resume_.energy_start)
+        {
+            std::ostringstream os;
+            os << "energy grew from " << resume_.energy_start << " to " << e << ": the dynamics diverged";
+            res.status = Status::diverged;
+            res.message = os.str();
+            return true;
+        }
+        if (e / n < double(prm_.energy_floor))
+            return false; // reported as unjammed at the top of the loop (before dt: with no
+                          // contacts left P = 0 and FIRE halves dt every step)
+        if (double(fs.dt) < double(prm_.dt_stall) * double(prm_.dt))
+        {
+            res.status = Status::stalled;
+            res.message = "FIRE time step collapsed";
+            return true;
+        }
+        bool const paper_criterion = e_prev > 0 && std::abs(e - e_prev) < double(prm_.energy_rel_tol) * e_prev &&
+                                     double(fs.ekin) / n < double(prm_.ekin_tol);
+        if (!paper_criterion)
+        {
+            resume_.stall_count = 0;
+            return false;
+        }
+        fill_residuals(fs, res);
+        if (res.residual_force < double(prm_.residual_tol) && res.residual_torque < double(prm_.residual_tol))
+        {
+            res.status = Status::converged;
+            res.message = "paper's criterion and force/torque residuals met";
+            return true;
+        }
+        if (++resume_.stall_count >= prm_.stall_checks)
+        {
+            res.status = Status::stalled;
+            res.message = "energy and kinetic energy settled but force/torque residuals did not drop";
+            return true;
+        }
+        return false;
     }
 
     // Advance exactly `steps` FIRE steps, with no stopping rule (benchmarks, tests).
@@ -236,14 +250,23 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     {
         ResumeState<Real> r = resume_;
         r.fire = fire_state();
+        r.rebuilds = rebuilds();
         return r;
     }
 
-    // Continue from a saved state (checkpoint): the packing must carry velocities.
+    // Neighbour-list rebuilds so far (carried across restore()).
+    long long rebuilds() const { return be_.read(be_.data(flags_) + 1); }
+
+    // Continue from a saved state (checkpoint) bit-exactly: the arrays are uploaded as saved
+    // (no wrapping, renormalisation or axial projection, which are not idempotent to the last
+    // bit), axes are recomputed from the quaternions exactly as the drift kernel does, and
+    // forces are recomputed (the same bits: the sum runs over contacts in index order).
     void restore(Packing<Real> const& p, ResumeState<Real> const& r)
     {
-        upload(p);
+        upload(p, /*canonicalise=*/false);
         resume_ = r;
+        std::vector<int> flags{0, int(r.rebuilds)};
+        be_.upload(flags, flags_);
         be_.write(be_.data(fire_), r.fire);
         initial_forces();
         FireState<Real> fs = r.fire; // keep the saved decision; refresh nothing but the arrays
@@ -310,6 +333,16 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     }
 
     int neighbor_capacity() const { return nbr_cap_; }
+
+    // Total Verlet-list entries (pair evaluations per force pass).
+    long long neighbor_entries()
+    {
+        DVec<long long> out;
+        be_.resize(out, 1);
+        be_.transform_reduce_into(n_, kernels::CountNeighbors{be_.data(nbr_count_)}, 0LL, kernels::SumLL{},
+                                  be_.data(out));
+        return be_.read(be_.data(out));
+    }
     neighbor::CellGrid<Real> const& grid() const { return grid_; }
 
     // Largest centre distance at which two rods can be listed as neighbours.
@@ -345,7 +378,9 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
 
     NeighborView nbr_view() { return {be_.data(nbr_count_), be_.data(nbr_list_), nbr_cap_}; }
 
-    void upload(Packing<Real> const& p)
+    // canonicalise: wrap centres, renormalise quaternions, drop axial angular momentum (a new
+    // packing); false uploads the arrays bit for bit (a checkpoint written by this class).
+    void upload(Packing<Real> const& p, bool canonicalise = true)
     {
         std::size_t const n = p.size();
         SCPACK_REQUIRE(n >= 2, "scpack::Minimizer: the packing needs at least 2 rods");
@@ -364,8 +399,8 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         for (std::size_t i = 0; i < n; ++i)
         {
             SCPACK_REQUIRE(p.diam[i] > 0 && p.length[i] >= 0, "scpack::Minimizer: rod diameters must be > 0 and lengths >= 0");
-            pos[i] = box_.wrap(p.pos[i]);
-            quat[i] = normalized(p.quat[i]);
+            pos[i] = canonicalise ? box_.wrap(p.pos[i]) : p.pos[i];
+            quat[i] = canonicalise ? normalized(p.quat[i]) : p.quat[i];
             axis[i] = body_axis(quat[i]);
             half[i] = Real(0.5) * p.length[i];
             auto const in = geometry::sc_inertia(double(prm_.mass), double(p.diam[i]), double(p.length[i]));
@@ -373,7 +408,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
             if (!p.vel.empty())
                 vel[i] = p.vel[i];
             if (!p.angmom.empty())
-                L[i] = kernels::remove_axial(p.angmom[i], axis[i]);
+                L[i] = canonicalise ? kernels::remove_axial(p.angmom[i], axis[i]) : p.angmom[i];
             h_max_ = std::max(h_max_, half[i]);
             d_max_ = std::max(d_max_, p.diam[i]);
             h_sum += half[i];
@@ -471,7 +506,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
 
     template <bool Damped, bool Kick> void pair_forces()
     {
-        be_.for_each(n_, kernels::PairForces<Real, Damped, Kick>{view(), nbr_view(), box_, prm_.contact,
+        be_.for_each_grouped(n_, kernels::PairForces<Real, Damped, Kick>{view(), nbr_view(), box_, prm_.contact,
                                                                   be_.data(fire_), Real(1) / prm_.mass,
                                                                   be_.data(flags_)});
     }
