@@ -21,7 +21,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 include(GNUInstallDirs)
 add_library(scpack_core INTERFACE)
 add_library(scpack::core ALIAS scpack_core)
-target_compile_features(scpack_core INTERFACE cxx_std_20)
+# cxx_std_20 sits on the host-compiler targets, not on the core: CMake 3.25 would turn it into
+# a CUDA20 dialect requirement for nvcc, which it cannot express (the CUDA target passes -std).
 target_include_directories(scpack_core INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/backends>
@@ -30,6 +31,7 @@ target_include_directories(scpack_core INTERFACE
 add_library(scpack INTERFACE)
 add_library(scpack::scpack ALIAS scpack)
 target_link_libraries(scpack INTERFACE scpack_core OpenMP::OpenMP_CXX)
+target_compile_features(scpack INTERFACE cxx_std_20)
 set_target_properties(scpack_core PROPERTIES EXPORT_NAME core)
 set_target_properties(scpack PROPERTIES EXPORT_NAME scpack)
 

@@ -52,6 +52,9 @@ class OpenMP
             f(int(i));
     }
 
+    // A grouped functor (partial/combine/finish) run with one thread per index.
+    template <class F> void for_each_grouped(std::size_t n, F const& f) const { for_each(n, f); }
+
     template <class T, class F, class Op>
     void transform_reduce_into(std::size_t n, F const& f, T init, Op const& op, T* out) const
     {

@@ -40,6 +40,43 @@ namespace scpack::backends
 {
 
 #if SCPACK_THRUST_CUDA
+namespace detail
+{
+// Shuffle a trivially copyable value down a tile, word by word.
+template <class T> __device__ T shfl_down_pod(T const& v, int delta, int width)
+{
+    static_assert(sizeof(T) % 4 == 0, "shuffled partials must be a whole number of words");
+    constexpr int words = int(sizeof(T) / 4);
+    unsigned int w[words];
+    memcpy(w, &v, sizeof(T));
+#pragma unroll
+    for (int k = 0; k < words; ++k)
+        w[k] = __shfl_down_sync(0xffffffffu, w[k], delta, width);
+    T out;
+    memcpy(&out, w, sizeof(T));
+    return out;
+}
+
+// One tile of G threads per index: partial sums, a tree reduction by shuffles (fixed order,
+// so deterministic), and the tile's first lane finishes. Every thread of a warp reaches the
+// shuffles: threads past the end only carry an empty partial.
+template <int G, class F> __global__ void grouped_kernel(long long n, F f)
+{
+    long long const tid = static_cast<long long>(blockIdx.x) * blockDim.x + threadIdx.x;
+    long long const i = tid / G;
+    int const lane = int(tid % G);
+    bool const active = i < n;
+    typename F::Partial p{};
+    if (active)
+        p = f.partial(int(i), lane, G);
+#pragma unroll
+    for (int d = G / 2; d > 0; d /= 2)
+        p = F::combine(p, shfl_down_pod(p, d, G));
+    if (active && lane == 0)
+        f.finish(int(i), p);
+}
+} // namespace detail
+
 inline void cuda_check(cudaError_t e, char const* what)
 {
     if (e != cudaSuccess)
@@ -160,6 +197,41 @@ class Thrust
         thrust::for_each_n(policy(), thrust::counting_iterator<int>(0), static_cast<long long>(n), f);
     }
 
+    // Grouped functor (partial/combine/finish): on CUDA a tile of group_size threads per index.
+    template <class F> void for_each_grouped(std::size_t n, F const& f) const
+    {
+#if SCPACK_THRUST_CUDA
+        if (n == 0)
+            return;
+        int const g = res_->group_size;
+        long long const threads = static_cast<long long>(n) * g;
+        int const block = 256;
+        unsigned const blocks = unsigned((threads + block - 1) / block);
+        switch (g)
+        {
+        case 1: detail::grouped_kernel<1><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
+        case 2: detail::grouped_kernel<2><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
+        case 4: detail::grouped_kernel<4><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
+        case 16: detail::grouped_kernel<16><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
+        case 32: detail::grouped_kernel<32><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
+        default: detail::grouped_kernel<8><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
+        }
+        cuda_check(cudaGetLastError(), "grouped kernel launch");
+#else
+        for_each(n, f);
+#endif
+    }
+
+    // Threads per rod in grouped kernels (CUDA): 1, 2, 4, 8, 16 or 32.
+    void set_group_size(int g)
+    {
+#if SCPACK_THRUST_CUDA
+        res_->group_size = g;
+#else
+        (void)g;
+#endif
+    }
+
     template <class T, class F, class Op>
     void transform_reduce_into(std::size_t n, F const& f, T init, Op const& op, T* out) const
     {
@@ -251,6 +323,7 @@ class Thrust
         std::size_t temp_bytes = 0;
         bool use_graphs = true;
         bool capturing = false;
+        int group_size = 8;
         std::uint64_t graph_generation = ~std::uint64_t(0);
         std::map<int, cudaGraphExec_t> graphs;
 

@@ -113,8 +113,8 @@ SCPACK_HD inline Real exact_weight(Vec3<Real> ui, Real hi, Vec3<Real> uj, Real h
         Real const x = Real(0.5) * (hi + hj) * sin_theta / p.threshold;
         return x < Real(1) ? x : Real(1);
     }
-    // theta >= threshold (the common case) without an atan2: sin is monotonic on [0, pi/2]
-    if (p.threshold < Real(1.5) && sin_theta >= std::sin(p.threshold))
+    // theta >= sin(theta): the common case theta >= threshold is decided without trigonometry
+    if (sin_theta >= p.threshold)
         return Real(1);
     Real const cos_theta = abs_of(dot(ui, uj));
     Real const theta = std::atan2(sin_theta, cos_theta); // accurate at small angles, unlike acos

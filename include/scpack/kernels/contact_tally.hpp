@@ -54,4 +54,15 @@ template <class Real> struct TallyContacts
     }
 };
 
+struct CountNeighbors
+{
+    int const* count;
+    SCPACK_HD long long operator()(int i) const { return count[i]; }
+};
+
+struct SumLL
+{
+    SCPACK_HD long long operator()(long long a, long long b) const { return a + b; }
+};
+
 } // namespace scpack::kernels

@@ -12,8 +12,21 @@
 namespace scpack::kernels
 {
 
+// Partial sums of one rod's contacts over a subset of its neighbour list.
+template <class Real> struct PairPartial
+{
+    Vec3<Real> force{0, 0, 0};
+    Vec3<Real> torque{0, 0, 0};
+    Real energy = Real(0);
+};
+
 // Damped: whether c_n != 0 (the velocity term is compiled out otherwise).
 // KickAfter: fuse the second half kick (only without damping: damping reads j's velocity).
+//
+// The functor is "grouped": partial(i, lane, lanes) sums the list entries k = lane, lane +
+// lanes, ...; combine() adds partials; finish() stores the total. A backend may give each rod
+// a group of threads (the CUDA backend uses a tile of threads and a shuffle reduction) or
+// call operator()(i), which is the whole list on one thread.
 template <class Real, bool Damped, bool KickAfter> struct PairForces
 {
     ParticleView<Real> p;
@@ -24,21 +37,17 @@ template <class Real, bool Damped, bool KickAfter> struct PairForces
     Real inv_mass;
     int* flags; // thread 0 counts the rebuild and clears REBUILD_NEEDED: every build kernel has run
 
-    SCPACK_HD void operator()(int i) const
+    using Partial = PairPartial<Real>;
+
+    SCPACK_HD Partial partial(int i, int lane, int lanes) const
     {
         static_assert(!(Damped && KickAfter), "damping reads neighbours' velocities: kick separately");
-        if (i == 0 && (flags[0] & REBUILD_NEEDED))
-        {
-            flags[1] += 1; // rebuild counter, read by the host
-            atomic_fetch_and(flags, ~int(REBUILD_NEEDED));
-        }
-        Vec3<Real> F{0, 0, 0}, T{0, 0, 0};
-        Real e = Real(0);
+        Partial out;
         Real const di = p.diam[i];
         Vec3<Real> const ui = p.axis[i];
         int const m = nbrs.count[i];
         int const* list = nbrs.list + i * nbrs.stride;
-        for (int k = 0; k < m; ++k)
+        for (int k = lane; k < m; k += lanes)
         {
             int const j = list[k];
             Real const dij = contact::pair_contact_distance(di, p.diam[j]);
@@ -55,20 +64,40 @@ template <class Real, bool Damped, bool KickAfter> struct PairForces
                 fn -= params.c_n * dot(vc, g.normal);
             }
             Vec3<Real> const f = fn * g.normal;
-            F += f;
-            T += cross(g.s_i * ui, f);
-            e += Real(0.25) * params.k_n * overlap * overlap; // half of k delta^2 / 2
+            out.force += f;
+            out.torque += cross(g.s_i * ui, f);
+            out.energy += Real(0.25) * params.k_n * overlap * overlap; // half of k delta^2 / 2
         }
-        p.force[i] = F;
-        p.torque[i] = T;
-        p.energy[i] = e;
+        return out;
+    }
+
+    SCPACK_HD static Partial combine(Partial a, Partial const& b)
+    {
+        a.force += b.force;
+        a.torque += b.torque;
+        a.energy += b.energy;
+        return a;
+    }
+
+    SCPACK_HD void finish(int i, Partial const& t) const
+    {
+        if (i == 0 && (flags[0] & REBUILD_NEEDED))
+        {
+            flags[1] += 1; // rebuild counter, read by the host
+            atomic_fetch_and(flags, ~int(REBUILD_NEEDED));
+        }
+        p.force[i] = t.force;
+        p.torque[i] = t.torque;
+        p.energy[i] = t.energy;
         if constexpr (KickAfter)
         {
             Real const h = Real(0.5) * fire->dt;
-            p.vel[i] += (h * inv_mass) * F;
-            p.angmom[i] += h * T;
+            p.vel[i] += (h * inv_mass) * t.force;
+            p.angmom[i] += h * t.torque;
         }
     }
+
+    SCPACK_HD void operator()(int i) const { finish(i, partial(i, 0, 1)); }
 };
 
 } // namespace scpack::kernels

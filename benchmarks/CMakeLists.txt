@@ -1,0 +1,17 @@
+add_executable(bench_fire_omp bench_fire.cpp)
+target_link_libraries(bench_fire_omp PRIVATE scpack::scpack)
+target_compile_options(bench_fire_omp PRIVATE -march=native)
+
+if(TARGET scpack_thrust_omp)
+  add_executable(bench_fire_thrust_omp bench_fire.cpp)
+  target_link_libraries(bench_fire_thrust_omp PRIVATE scpack_thrust_omp)
+  target_compile_definitions(bench_fire_thrust_omp PRIVATE SCPACK_BENCH_THRUST)
+endif()
+
+if(TARGET scpack_thrust_cuda)
+  set(cu ${CMAKE_CURRENT_BINARY_DIR}/bench_fire_cuda.cu)
+  file(CONFIGURE OUTPUT ${cu} CONTENT "#include \"${CMAKE_CURRENT_SOURCE_DIR}/bench_fire.cpp\"\n")
+  add_executable(bench_fire_cuda ${cu})
+  target_link_libraries(bench_fire_cuda PRIVATE scpack_thrust_cuda)
+  target_compile_definitions(bench_fire_cuda PRIVATE SCPACK_BENCH_THRUST)
+endif()
