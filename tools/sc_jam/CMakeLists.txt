@@ -26,6 +26,23 @@ target_include_directories(sc_jam_front PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF
 target_link_libraries(sc_jam_front PUBLIC scpack::scpack ${HDF5_C_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(sc_jam_front PRIVATE SCJAM_GIT_REVISION="${SCJAM_GIT_REVISION}")
 
+# Thrust backends: one object library each, so the device-system defines stay in that file.
+if(TARGET scpack_thrust_omp)
+  add_library(sc_jam_thrust_omp OBJECT run_thrust_omp.cpp)
+  target_include_directories(sc_jam_thrust_omp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(sc_jam_thrust_omp PRIVATE scpack_thrust_omp)
+  target_sources(sc_jam_front PRIVATE $<TARGET_OBJECTS:sc_jam_thrust_omp>)
+  set_property(SOURCE backends.cpp APPEND PROPERTY COMPILE_DEFINITIONS SCJAM_HAVE_THRUST_OMP=1)
+endif()
+if(TARGET scpack_thrust_cuda)
+  add_library(sc_jam_cuda OBJECT run_cuda.cu)
+  target_include_directories(sc_jam_cuda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(sc_jam_cuda PRIVATE scpack_thrust_cuda)
+  target_sources(sc_jam_front PRIVATE $<TARGET_OBJECTS:sc_jam_cuda>)
+  target_link_libraries(sc_jam_front PUBLIC CUDA::cudart)
+  set_property(SOURCE backends.cpp APPEND PROPERTY COMPILE_DEFINITIONS SCJAM_HAVE_CUDA=1)
+endif()
+
 add_executable(sc_jam main.cpp)
 target_link_libraries(sc_jam PRIVATE sc_jam_front scpack::scpack nlohmann_json::nlohmann_json)
 if(TARGET CLI11::CLI11)

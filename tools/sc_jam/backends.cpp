@@ -8,10 +8,10 @@ std::vector<BackendEntry> const& backend_registry()
     static std::vector<BackendEntry> const r = {
         {"omp", "OpenMP on the host (threads: --threads)", &run_omp},
 #if SCJAM_HAVE_THRUST_OMP
-        {"thrust_omp", "Thrust on its OpenMP device system", &run_thrust_omp},
+        {"thrust-omp", "Thrust on its OpenMP device system (the GPU code path on the CPU)", &run_thrust_omp},
 #endif
 #if SCJAM_HAVE_CUDA
-        {"cuda", "Thrust on CUDA", &run_cuda},
+        {"cuda", "Thrust on CUDA (the first visible GPU)", &run_cuda},
 #endif
     };
     return r;

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# One device call: configure and build everything with CUDA (sm_90), run the whole test suite
+# (CPU backends and the CUDA one), then the requested benchmark suite. Output under $OUT.
+#   bash benchmarks/gpu_session.sh [suite ...]     suites: see benchmarks/run_all.py
+set -uo pipefail
+OUT=${OUT:-/tmp/out}; mkdir -p "$OUT"
+nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$OUT/gpu.txt"
+if [ ! -x build-gpu/benchmarks/bench_fire_cuda ] || [ "${REBUILD:-1}" = 1 ]; then
+  cmake -S . -B build-gpu -DCMAKE_BUILD_TYPE=Release -DSCPACK_ENABLE_TESTS=ON -DSCPACK_ENABLE_BENCHMARKS=ON \
+    -DSCPACK_ENABLE_THRUST_OMP=ON -DSCPACK_ENABLE_CUDA=ON > "$OUT/configure.log" 2>&1 || { tail -30 "$OUT/configure.log"; exit 1; }
+  cmake --build build-gpu -j16 > "$OUT/build.log" 2>&1 || { grep -E "error" "$OUT/build.log" | head -30; exit 1; }
+fi
+for s in "$@"; do
+  case $s in
+    tests) (cd build-gpu && OMP_NUM_THREADS=16 ctest --output-on-failure -j4 > "$OUT/ctest.log" 2>&1; tail -25 "$OUT/ctest.log");;
+    *) python3 benchmarks/run_all.py --build build-gpu --suite "$s" --threads 16 --out "$OUT/bench_$s.jsonl" 2>&1 | tail -40;;
+  esac
+done

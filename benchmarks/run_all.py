@@ -1,0 +1,128 @@
+#!/usr/bin/env python3
+"""Run the scpack FIRE benchmarks and print a table (standard library only).
+
+    python3 benchmarks/run_all.py --build build [--suite cpu|gpu|scan|all] [--out results.jsonl]
+
+Suites
+  cpu   FIRE steps/s on the OpenMP backend for N = 512 ... 6144, alpha = 10, 20, 40, at 1 and
+        all threads, plus the time to converge of a paper-scale packing (N = 3072, alpha = 10).
+  gpu   the same on CUDA and on the OpenMP backend of the same host, N up to 1e6, pair
+        evaluations per second and device memory.
+  scan  time to converge (and z, dz, p) over phi near jamming, to place "near jamming".
+Each run is one bench_fire process printing one JSON line; all lines go to --out.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+# "near jamming": phi chosen from the scan suite (benchmarks/RESULTS.md); jammed, small dz.
+NEAR_JAMMING = {10: 0.50, 20: 0.27, 40: 0.145}
+
+
+def run(binary, args, timeout):
+    cmd = [binary] + [str(a) for a in args]
+    t0 = time.time()
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return {"cmd": " ".join(cmd), "error": "timeout %ds" % timeout}
+    for line in p.stdout.splitlines():
+        if line.startswith("{"):
+            d = json.loads(line)
+            d["cmd"] = " ".join(cmd)
+            d["wall"] = time.time() - t0
+            return d
+    return {"cmd": " ".join(cmd), "error": (p.stderr or p.stdout)[-300:]}
+
+
+def fits(n, alpha, phi):
+    """Minimum-image check of the library (half the edge above l_max + d_max + skin)."""
+    import math
+    vs = lambda d: math.pi / 6 * d ** 3 + math.pi / 4 * d * d * alpha * d
+    solid = n / 2 * (vs(1.0) + vs(1.4))
+    edge = (solid / phi) ** (1 / 3)
+    return edge / 2 > alpha * 1.4 + 1.4 + 0.3
+
+
+def table(rows, keys):
+    out = [" | ".join(keys), " | ".join("---" for _ in keys)]
+    for r in rows:
+        cells = []
+        for k in keys:
+            v = r.get(k, "")
+            cells.append(("%.4g" % v) if isinstance(v, float) else str(v))
+        out.append(" | ".join(cells))
+    return "\n".join(out)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--build", default="build")
+    ap.add_argument("--suite", default="cpu")
+    ap.add_argument("--out", default="bench_results.jsonl")
+    ap.add_argument("--threads", type=int, default=os.cpu_count())
+    ap.add_argument("--timeout", type=int, default=300)
+    a = ap.parse_args()
+    omp = os.path.join(a.build, "benchmarks", "bench_fire_omp")
+    cuda = os.path.join(a.build, "benchmarks", "bench_fire_cuda")
+    rows = []
+
+    def go(binary, args, timeout=a.timeout):
+        r = run(binary, args, timeout)
+        rows.append(r)
+        print(json.dumps(r), flush=True)
+        with open(a.out, "a") as f:
+            f.write(json.dumps(r) + "\n")
+        return r
+
+    steps_keys = ["backend", "threads", "n", "alpha", "phi", "steps_per_s", "us_per_step",
+                  "pair_evals_per_s", "list_entries", "contacts", "device_gb", "e_per_n"]
+    conv_keys = ["backend", "threads", "n", "alpha", "phi", "status", "steps", "seconds",
+                 "steps_per_s", "e_per_n", "residual_force", "residual_torque", "z", "dz", "p"]
+
+    if a.suite in ("scan",):
+        for alpha, n, phis in [(10, 3072, [0.40, 0.45, 0.50, 0.55]), (20, 6144, [0.22, 0.25, 0.28, 0.31]),
+                               (40, 6144, [0.11, 0.13, 0.145, 0.16])]:
+            for phi in phis:
+                if fits(n, alpha, phi):
+                    go(cuda if os.path.exists(cuda) else omp, ["converge", n, alpha, phi, 400000])
+        print(table([r for r in rows if r.get("mode") == "converge"], conv_keys))
+
+    if a.suite in ("cpu", "all"):
+        for alpha in (10, 20, 40):
+            phi = NEAR_JAMMING[alpha]
+            for n in (512, 1024, 2048, 3072, 6144):
+                if not fits(n, alpha, phi):
+                    continue
+                for th in sorted({1, a.threads}):
+                    go(omp, ["steps", n, alpha, phi, 1000, 1000 if n <= 2048 else 400, th])
+        go(omp, ["converge", 3072, 10, NEAR_JAMMING[10], 2000000, a.threads], timeout=3000)
+        print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
+        print(table([r for r in rows if r.get("mode") == "converge"], conv_keys))
+
+    if a.suite in ("gpu", "all"):
+        for alpha in (10, 20, 40):
+            phi = NEAR_JAMMING[alpha]
+            for n in (3072, 6144, 100000, 1000000):
+                if not fits(n, alpha, phi):
+                    continue
+                timed = 20000 if n <= 6144 else (2000 if n <= 100000 else 300)
+                go(cuda, ["steps", n, alpha, phi, 2000 if n <= 6144 else 300, timed])
+                if n <= 100000:
+                    go(omp, ["steps", n, alpha, phi, 300, 300 if n <= 6144 else 30, a.threads])
+        for alpha, n in ((10, 3072), (20, 6144)):
+            go(cuda, ["converge", n, alpha, NEAR_JAMMING[alpha], 2000000])
+            go(omp, ["converge", n, alpha, NEAR_JAMMING[alpha], 2000000, a.threads], timeout=600)
+        print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
+        print(table([r for r in rows if r.get("mode") == "converge"], conv_keys))
+    bad = [r for r in rows if "error" in r]
+    for r in bad:
+        print("FAILED:", r["cmd"], r["error"], file=sys.stderr)
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
