@@ -19,7 +19,7 @@ import sys
 import time
 
 # "near jamming": phi chosen from the scan suite (benchmarks/RESULTS.md); jammed, small dz.
-NEAR_JAMMING = {10: 0.50, 20: 0.27, 40: 0.145}
+NEAR_JAMMING = {10: 0.40, 20: 0.24, 40: 0.13}
 
 
 def run(binary, args, timeout):
@@ -84,8 +84,8 @@ def main():
                  "steps_per_s", "e_per_n", "residual_force", "residual_torque", "z", "dz", "p"]
 
     if a.suite in ("scan",):
-        for alpha, n, phis in [(10, 3072, [0.40, 0.45, 0.50, 0.55]), (20, 6144, [0.22, 0.25, 0.28, 0.31]),
-                               (40, 6144, [0.11, 0.13, 0.145, 0.16])]:
+        for alpha, n, phis in [(10, 3072, [0.34, 0.37, 0.40, 0.43]), (20, 6144, [0.18, 0.21, 0.24, 0.27]),
+                               (40, 6144, [0.09, 0.11, 0.13, 0.15])]:
             for phi in phis:
                 if fits(n, alpha, phi):
                     go(cuda if os.path.exists(cuda) else omp, ["converge", n, alpha, phi, 400000])

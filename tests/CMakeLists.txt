@@ -18,6 +18,7 @@ set(SCPACK_CORE_TESTS
 # Tests that run the engine: built once per enabled backend.
 set(SCPACK_BACKEND_TESTS
   test_minimize.cpp
+  test_stability.cpp
   test_forces.cpp
   test_neighbors.cpp
   test_pressure.cpp

@@ -148,6 +148,10 @@ std::vector<Key> const& keys()
             params.stall_checks),
         REAL("run", "dt_stall", 1e-6, "FIRE dt below this times run.dt ends as stalled, in (0, 1)", params.dt_stall),
         REAL("run", "blowup_factor", 1e3, "E above this times its start ends as diverged (> 1)", params.blowup_factor),
+        REAL("run", "max_move", 1.0,
+             "a rod moving more than this times the smallest diameter in one step ends as diverged "
+             "(the time step is far too large) (> 0)",
+             params.max_move),
         // --- output --------------------------------------------------------------------------
         Key{"output", "path", Type::string, json("packing.h5"), "HDF5 file of the packing (--output overrides)",
             [](Settings& s, json const& v) { s.output_path = v.get<std::string>(); },
@@ -320,6 +324,7 @@ void validate_settings(Settings const& s)
     if (p.stall_checks < 1) fail("run.stall_checks", p.stall_checks, "must be >= 1");
     if (!(p.dt_stall > 0 && p.dt_stall < 1)) fail("run.dt_stall", p.dt_stall, "must be in (0, 1)");
     if (!(p.blowup_factor > 1)) fail("run.blowup_factor", p.blowup_factor, "must be > 1");
+    if (!(p.max_move > 0)) fail("run.max_move", p.max_move, "must be > 0");
     if (s.output_path.empty()) fail("output.path", s.output_path, "must not be empty");
     {
         std::error_code ec;

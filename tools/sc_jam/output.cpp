@@ -290,8 +290,8 @@ void write_checkpoint(std::string const& path, Checkpoint const& c, std::string 
         h5::write_scalar<long long>(g, "fire_resets", fs.resets);
         double const mix[4] = {fs.mix_v, fs.mix_f, fs.mix_l, fs.mix_t};
         h5::write(g, "fire_mix", mix, {4});
-        double const red[5] = {fs.energy, fs.ekin, fs.power, fs.max_force2, fs.max_torque2};
-        h5::write(g, "fire_reductions", red, {5});
+        double const red[6] = {fs.energy, fs.ekin, fs.power, fs.max_force2, fs.max_torque2, fs.max_move};
+        h5::write(g, "fire_reductions", red, {6});
         h5::write_scalar(g, "energy_at_last_check", c.resume.energy_at_last_check);
         h5::write_scalar(g, "energy_start", c.resume.energy_start);
         h5::write_scalar<int>(g, "stall_count", c.resume.stall_count);
@@ -331,7 +331,7 @@ Checkpoint read_checkpoint(std::string const& path, std::string& config_given, s
     fs.resets = h5::read_scalar<long long>(f, "/checkpoint/fire_resets");
     auto const mix = h5::read<double>(f, "/checkpoint/fire_mix");
     auto const red = h5::read<double>(f, "/checkpoint/fire_reductions");
-    if (mix.size() != 4 || red.size() != 5)
+    if (mix.size() != 4 || red.size() != 6)
         throw h5::Error("checkpoint: wrong FIRE state size");
     fs.mix_v = mix[0];
     fs.mix_f = mix[1];
@@ -342,6 +342,7 @@ Checkpoint read_checkpoint(std::string const& path, std::string& config_given, s
     fs.power = red[2];
     fs.max_force2 = red[3];
     fs.max_torque2 = red[4];
+    fs.max_move = red[5];
     c.resume.energy_at_last_check = h5::read_scalar<double>(f, "/checkpoint/energy_at_last_check");
     c.resume.energy_start = h5::read_scalar<double>(f, "/checkpoint/energy_start");
     c.resume.stall_count = h5::read_scalar<int>(f, "/checkpoint/stall_count");

@@ -69,6 +69,7 @@ template <class Real> struct StepSumsOf
 {
     ParticleView<Real> p;
     Real mass;
+    minimize::FireState<Real> const* fire; // dt of the step just taken
 
     SCPACK_HD minimize::StepSums<Real> operator()(int i) const
     {
@@ -84,6 +85,7 @@ template <class Real> struct StepSumsOf
         s.ekin = Real(0.5) * (mass * s.v2 + dot(L, w));
         s.max_force2 = s.f2;
         s.max_torque2 = s.t2;
+        s.max_move = fire->dt * (std::sqrt(s.v2) + p.half_len[i] * norm(w));
         return s;
     }
 };

@@ -52,6 +52,7 @@ template <class Real> struct Fire
             f.power = s.power;
             f.max_force2 = s.max_force2;
             f.max_torque2 = s.max_torque2;
+            f.max_move = s.max_move > f.max_move ? s.max_move : f.max_move;
             if (s.power > Real(0))
             {
                 Real const a = f.alpha;

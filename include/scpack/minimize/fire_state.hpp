@@ -24,6 +24,9 @@ template <class Real> struct FireState
     Real power = Real(0);
     Real max_force2 = Real(0);
     Real max_torque2 = Real(0);
+    // Largest distance any backbone point moved in one step, since the start (sticky): a
+    // stable step moves rods by a small fraction of a diameter (divergence test).
+    Real max_move = Real(0);
 };
 
 // Per-step sums over particles, fused into one reduction pass.
@@ -38,6 +41,7 @@ template <class Real> struct StepSums
     Real ekin = Real(0);
     Real max_force2 = Real(0);
     Real max_torque2 = Real(0);
+    Real max_move = Real(0); // max_i dt (|v_i| + h_i |w_i|)
 };
 
 template <class Real> struct CombineStepSums
@@ -54,6 +58,7 @@ template <class Real> struct CombineStepSums
         c.ekin = a.ekin + b.ekin;
         c.max_force2 = a.max_force2 > b.max_force2 ? a.max_force2 : b.max_force2;
         c.max_torque2 = a.max_torque2 > b.max_torque2 ? a.max_torque2 : b.max_torque2;
+        c.max_move = a.max_move > b.max_move ? a.max_move : b.max_move;
         return c;
     }
 };

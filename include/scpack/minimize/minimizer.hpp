@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -57,6 +58,7 @@ template <class Real, class Policy = Fire<Real>> struct MinimizeParams
     int stall_checks = 40;            // windows with the paper's criterion met but residuals not
     Real dt_stall = Real(1e-6);       // dt below dt_stall * initial dt: stalled
     Real blowup_factor = Real(1e3);   // E above this times its start: diverged
+    Real max_move = Real(1.0);        // a rod moving more than this times d_min in one step: diverged
 };
 
 // Progress report at each check.
@@ -171,6 +173,15 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         {
             res.status = Status::diverged;
             res.message = "non-finite energy or force: the time step is far too large or the input is broken";
+            return true;
+        }
+        if (double(fs.max_move) > double(prm_.max_move) * double(d_min_))
+        {
+            std::ostringstream os;
+            os << "a rod moved " << double(fs.max_move) << " in one step (more than " << double(prm_.max_move)
+               << " d_min): the time step is far too large";
+            res.status = Status::diverged;
+            res.message = os.str();
             return true;
         }
         if (resume_.energy_start > 0 && e > double(prm_.blowup_factor) * resume_.energy_start)
@@ -367,6 +378,15 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         if (!(prm_.ekin_tol > 0)) fail("ekin_tol", prm_.ekin_tol, "must be > 0");
         if (!(prm_.residual_tol > 0)) fail("residual_tol", prm_.residual_tol, "must be > 0");
         if (!(prm_.energy_floor >= 0)) fail("energy_floor", prm_.energy_floor, "must be >= 0");
+        if (!(prm_.max_move > 0)) fail("max_move", prm_.max_move, "must be > 0");
+        // Tolerances the working precision cannot resolve are refused, not silently missed:
+        // relative energy changes need a few ulps of headroom, force residuals the square
+        // root of the precision (cancellation in the per-rod contact sums).
+        double const eps = double(std::numeric_limits<Real>::epsilon());
+        if (double(prm_.energy_rel_tol) < 8 * eps)
+            fail("energy_rel_tol", prm_.energy_rel_tol, "below what this precision resolves (8 epsilon)");
+        if (double(prm_.residual_tol) < std::sqrt(eps))
+            fail("residual_tol", prm_.residual_tol, "below what this precision resolves (sqrt(epsilon))");
     }
 
     ParticleView<Real> view()
@@ -395,6 +415,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         std::vector<Real> half(n), inv_i(n);
         h_max_ = 0;
         d_max_ = 0;
+        d_min_ = p.diam.empty() ? Real(1) : p.diam[0];
         double h_sum = 0, d_sum = 0;
         for (std::size_t i = 0; i < n; ++i)
         {
@@ -411,6 +432,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
                 L[i] = canonicalise ? kernels::remove_axial(p.angmom[i], axis[i]) : p.angmom[i];
             h_max_ = std::max(h_max_, half[i]);
             d_max_ = std::max(d_max_, p.diam[i]);
+            d_min_ = std::min(d_min_, p.diam[i]);
             h_sum += half[i];
             d_sum += p.diam[i];
         }
@@ -513,7 +535,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
 
     void reduce_sums()
     {
-        be_.transform_reduce_into(n_, kernels::StepSumsOf<Real>{view(), prm_.mass}, StepSums<Real>{},
+        be_.transform_reduce_into(n_, kernels::StepSumsOf<Real>{view(), prm_.mass, be_.data(fire_)}, StepSums<Real>{},
                                   CombineStepSums<Real>{}, be_.data(sums_));
     }
 
@@ -616,7 +638,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     std::size_t n_ = 0;
     box::PeriodicBox<Real> box_{};
     std::vector<Real> diam_host_, length_host_;
-    Real h_max_ = 0, d_max_ = 0;
+    Real h_max_ = 0, d_max_ = 0, d_min_ = 1;
     double lever_ = 1;
     neighbor::CellGrid<Real> grid_{};
     int cells_ = 0, cell_cap_ = 0, nbr_cap_ = 0;

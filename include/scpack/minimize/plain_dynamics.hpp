@@ -31,6 +31,7 @@ template <class Real> struct PlainDynamics
             f.power = s.power;
             f.max_force2 = s.max_force2;
             f.max_torque2 = s.max_torque2;
+            f.max_move = s.max_move > f.max_move ? s.max_move : f.max_move;
             f.mix_v = f.mix_l = Real(1);
             f.mix_f = f.mix_t = Real(0);
         }
