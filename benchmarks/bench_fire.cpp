@@ -1,13 +1,17 @@
 // FIRE benchmark driver, compiled once per backend (omp, thrust-omp, cuda).
 //
-//   bench_fire steps    N alpha phi warmup timed [threads] [group]
+//   bench_fire steps    N alpha phi warmup timed [threads] [group] [key=value ...]
 //       steps/s and pair evaluations/s after `warmup` FIRE steps from a random start
-//   bench_fire converge N alpha phi max_steps [threads] [group]
-//       time from random start to the stopping criteria
-// Prints one JSON object per run (collected by benchmarks/run_all.py).
+//   bench_fire converge N alpha phi max_steps [threads] [group] [key=value ...]
+//       time from random start to the stopping criteria, and the packing's observables
+// Options (method variants for the speed-accuracy study): policy=fire|fire2,
+// precision=double|float, rule=exact|linear|smooth|miss, theta=, dt=, dtmax=, etol=, rtol=,
+// ekin=, skin=, seed=, check=.
+// Prints one JSON object per run (collected by benchmarks/run_all.py and study.py).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <string>
 
 #include "scpack/scpack.hpp"
@@ -34,11 +38,110 @@ static double device_used_gb() { return 0; }
 
 using namespace scpack;
 
+namespace
+{
+struct Options
+{
+    std::map<std::string, std::string> kv;
+    double num(std::string const& k, double def) const
+    {
+        auto it = kv.find(k);
+        return it == kv.end() ? def : std::atof(it->second.c_str());
+    }
+    std::string str(std::string const& k, std::string const& def) const
+    {
+        auto it = kv.find(k);
+        return it == kv.end() ? def : it->second;
+    }
+};
+
+template <class Real, class Policy>
+int run(std::string const& mode, init::RandomPackingSpec const& spec, long long warmup, long long timed,
+        long long max_steps, int threads, int group, Options const& o)
+{
+    double const mem0 = device_used_gb();
+    Backend be(threads);
+#if defined(SCPACK_BENCH_THRUST)
+    be.set_group_size(group);
+#endif
+    auto const packing = init::random_packing<Real>(spec);
+    minimize::MinimizeParams<Real, Policy> prm;
+    if (max_steps > 0)
+        prm.max_steps = max_steps;
+    std::string const rule = o.str("rule", "linear");
+    using geometry::NearParallelRule;
+    prm.contact.near_parallel.rule = rule == "exact"    ? NearParallelRule::exact
+                                     : rule == "smooth" ? NearParallelRule::smooth_theta
+                                     : rule == "miss"   ? NearParallelRule::lateral_miss
+                                                        : NearParallelRule::linear_theta;
+    prm.contact.near_parallel.threshold = Real(o.num("theta", double(prm.contact.near_parallel.threshold)));
+    prm.dt = Real(o.num("dt", double(prm.dt)));
+    prm.policy.dt_max = Real(o.num("dtmax", double(prm.policy.dt_max)));
+    prm.energy_rel_tol = Real(o.num("etol", double(prm.energy_rel_tol)));
+    prm.residual_tol = Real(o.num("rtol", double(prm.residual_tol)));
+    prm.ekin_tol = Real(o.num("ekin", double(prm.ekin_tol)));
+    prm.skin = Real(o.num("skin", double(prm.skin)));
+    prm.check_interval = int(o.num("check", prm.check_interval));
+    using clock = std::chrono::steady_clock;
+    auto const t_setup = clock::now();
+    minimize::Minimizer<Backend, Real, Policy> m(be, packing, prm);
+    char const* prec = sizeof(Real) == 4 ? "float" : "double";
+    if (mode == "steps")
+    {
+        m.run_steps(warmup);
+        be.synchronize();
+        long long const entries = m.neighbor_entries();
+        auto const t0 = clock::now();
+        m.run_steps(timed);
+        auto const fs1 = m.fire_state(); // reads device state: synchronises
+        double const secs = std::chrono::duration<double>(clock::now() - t0).count();
+        long long const entries1 = m.neighbor_entries();
+        double const mem = device_used_gb() - mem0;
+        auto const c = m.contacts();
+        std::printf("{\"mode\":\"steps\",\"backend\":\"%s\",\"device\":\"%s\",\"threads\":%d,\"group\":%d,"
+                    "\"precision\":\"%s\",\"n\":%d,\"alpha\":%g,\"phi\":%g,\"box\":%g,\"grid\":%d,\"steps\":%lld,"
+                    "\"seconds\":%.6g,\"steps_per_s\":%.6g,\"us_per_step\":%.4g,\"pair_evals_per_s\":%.6g,"
+                    "\"list_entries\":%lld,\"contacts\":%zu,\"rebuilds\":%lld,\"e_per_n\":%.6e,\"max_force\":%.3e,"
+                    "\"device_gb\":%.3f}\n",
+                    Backend::name().c_str(), be.device().c_str(), be.threads(), group, prec, spec.n, spec.alpha,
+                    spec.phi, double(m.box().edge), m.grid().n[0], timed, secs, double(timed) / secs,
+                    secs / double(timed) * 1e6, 0.5 * double(entries + entries1) * double(timed) / secs, entries,
+                    c.size(), m.rebuilds(), double(fs1.energy) / spec.n, std::sqrt(double(fs1.max_force2)), mem);
+    }
+    else
+    {
+        auto const r = m.minimize();
+        double const total = std::chrono::duration<double>(clock::now() - t_setup).count();
+        auto const c = m.contacts();
+        auto const o_model = observables::compute_observables(m.packing(), c, 1.0);
+        NearParallelRule const exact = NearParallelRule::exact;
+        auto const ce = m.contacts(&exact);
+        auto const o_exact = observables::compute_observables(m.packing(), ce, 1.0);
+        std::printf("{\"mode\":\"converge\",\"backend\":\"%s\",\"device\":\"%s\",\"threads\":%d,\"precision\":\"%s\","
+                    "\"policy\":\"%s\",\"rule\":\"%s\",\"theta\":%g,\"dt\":%g,\"dtmax\":%g,\"etol\":%g,\"rtol\":%g,"
+                    "\"skin\":%g,\"n\":%d,\"alpha\":%g,\"phi\":%g,\"seed\":%llu,\"status\":\"%s\",\"steps\":%lld,"
+                    "\"seconds\":%.6g,\"total_seconds\":%.6g,\"steps_per_s\":%.6g,\"e_per_n\":%.10e,"
+                    "\"e_per_n_exact\":%.10e,\"residual_force\":%.3e,\"residual_torque\":%.3e,\"z\":%.6f,\"z_e\":%.6f,"
+                    "\"f\":%.6f,\"dz\":%.6f,\"p\":%.10e,\"p_s\":%.10e,\"rattlers\":%lld,\"rebuilds\":%lld,"
+                    "\"resets\":%lld}\n",
+                    Backend::name().c_str(), be.device().c_str(), be.threads(), prec, Policy::name, rule.c_str(),
+                    double(prm.contact.near_parallel.threshold), double(prm.dt), double(prm.policy.dt_max),
+                    double(prm.energy_rel_tol), double(prm.residual_tol), double(prm.skin), spec.n, spec.alpha,
+                    spec.phi, (unsigned long long)spec.seed, minimize::to_string(r.status), r.steps,
+                    r.wall_seconds, total, r.steps_per_second, o_model.energy_per_particle,
+                    o_exact.energy_per_particle, r.residual_force, r.residual_torque, o_model.z, o_model.z_e,
+                    o_model.f, o_model.dz, o_model.p, o_model.p_s, o_model.rattlers, r.rebuilds, r.resets);
+    }
+    return 0;
+}
+} // namespace
+
 int main(int argc, char** argv)
 {
     if (argc < 6)
     {
-        std::fprintf(stderr, "usage: bench_fire steps|converge N alpha phi (warmup timed | max_steps) [threads] [group]\n");
+        std::fprintf(stderr, "usage: bench_fire steps|converge N alpha phi (warmup timed | max_steps) [threads] "
+                             "[group] [key=value ...]\n");
         return 2;
     }
     std::string const mode = argv[1];
@@ -46,7 +149,6 @@ int main(int argc, char** argv)
     spec.n = std::atoi(argv[2]);
     spec.alpha = std::atof(argv[3]);
     spec.phi = std::atof(argv[4]);
-    spec.seed = 1;
     int ai = 5;
     long long warmup = 0, timed = 0, max_steps = 0;
     if (mode == "steps")
@@ -56,60 +158,38 @@ int main(int argc, char** argv)
     }
     else
         max_steps = std::atoll(argv[ai++]);
-    int const threads = argc > ai ? std::atoi(argv[ai]) : 0;
-    int const group = argc > ai + 1 ? std::atoi(argv[ai + 1]) : 8;
-
-    double const mem0 = device_used_gb();
-    Backend be(threads);
-#if defined(SCPACK_BENCH_THRUST)
-    be.set_group_size(group);
-#else
-    (void)group;
-#endif
-    auto const packing = init::random_packing(spec);
-    minimize::MinimizeParams<double> prm;
-    if (max_steps > 0)
-        prm.max_steps = max_steps;
-    using clock = std::chrono::steady_clock;
-    auto const t_setup = clock::now();
-    minimize::Minimizer<Backend> m(be, packing, prm);
-    if (mode == "steps")
+    Options o;
+    int positional[2] = {0, 8};
+    int np = 0;
+    for (; ai < argc; ++ai)
     {
-        m.run_steps(warmup);
-        be.synchronize();
-        long long const entries = m.neighbor_entries();
-        auto const fs0 = m.fire_state();
-        auto const t0 = clock::now();
-        m.run_steps(timed);
-        auto const fs1 = m.fire_state(); // reads device state: synchronises
-        double const secs = std::chrono::duration<double>(clock::now() - t0).count();
-        long long const entries1 = m.neighbor_entries();
-        double const mem = device_used_gb() - mem0;
-        auto const c = m.contacts();
-        std::printf("{\"mode\":\"steps\",\"backend\":\"%s\",\"device\":\"%s\",\"threads\":%d,\"group\":%d,"
-                    "\"n\":%d,\"alpha\":%g,\"phi\":%g,\"box\":%g,\"grid\":%d,\"steps\":%lld,\"seconds\":%.6g,"
-                    "\"steps_per_s\":%.6g,\"us_per_step\":%.4g,\"pair_evals_per_s\":%.6g,\"list_entries\":%lld,"
-                    "\"contacts\":%zu,\"e_per_n\":%.6e,\"max_force\":%.3e,\"device_gb\":%.3f}\n",
-                    Backend::name().c_str(), be.device().c_str(), be.threads(), group, spec.n, spec.alpha, spec.phi,
-                    double(m.box().edge), m.grid().n[0], timed, secs, double(timed) / secs, secs / double(timed) * 1e6,
-                    0.5 * double(entries + entries1) * double(timed) / secs, entries, c.size(),
-                    double(fs1.energy) / spec.n, std::sqrt(double(fs1.max_force2)), mem);
-        (void)fs0;
+        std::string a = argv[ai];
+        auto eq = a.find('=');
+        if (eq == std::string::npos)
+        {
+            if (np < 2)
+                positional[np++] = std::atoi(a.c_str());
+        }
+        else
+            o.kv[a.substr(0, eq)] = a.substr(eq + 1);
     }
-    else
+    spec.seed = std::uint64_t(o.num("seed", 1));
+    int const threads = positional[0], group = positional[1];
+    bool const fl = o.str("precision", "double") == "float";
+    bool const f2 = o.str("policy", "fire") == "fire2";
+    try
     {
-        auto const r = m.minimize();
-        double const total = std::chrono::duration<double>(clock::now() - t_setup).count();
-        auto const c = m.contacts();
-        auto const o = observables::compute_observables(m.packing(), c, 1.0);
-        std::printf("{\"mode\":\"converge\",\"backend\":\"%s\",\"device\":\"%s\",\"threads\":%d,\"n\":%d,"
-                    "\"alpha\":%g,\"phi\":%g,\"status\":\"%s\",\"steps\":%lld,\"seconds\":%.6g,\"total_seconds\":%.6g,"
-                    "\"steps_per_s\":%.6g,\"e_per_n\":%.6e,\"residual_force\":%.3e,\"residual_torque\":%.3e,"
-                    "\"z\":%.4f,\"f\":%.4f,\"dz\":%.4f,\"p\":%.6e,\"rebuilds\":%lld,\"resets\":%lld}\n",
-                    Backend::name().c_str(), be.device().c_str(), be.threads(), spec.n, spec.alpha, spec.phi,
-                    minimize::to_string(r.status), r.steps, r.wall_seconds, total, r.steps_per_second,
-                    r.energy / spec.n, r.residual_force, r.residual_torque, o.z, o.f, o.dz, o.p, r.rebuilds,
-                    r.resets);
+        if (fl && f2)
+            return run<float, minimize::Fire2<float>>(mode, spec, warmup, timed, max_steps, threads, group, o);
+        if (fl)
+            return run<float, minimize::Fire<float>>(mode, spec, warmup, timed, max_steps, threads, group, o);
+        if (f2)
+            return run<double, minimize::Fire2<double>>(mode, spec, warmup, timed, max_steps, threads, group, o);
+        return run<double, minimize::Fire<double>>(mode, spec, warmup, timed, max_steps, threads, group, o);
     }
-    return 0;
+    catch (std::exception const& e)
+    {
+        std::fprintf(stderr, "bench_fire: %s\n", e.what());
+        return 1;
+    }
 }

@@ -17,6 +17,7 @@
 #include "scpack/geometry/spherocylinder.hpp"
 #include "scpack/init/random_packing.hpp"
 #include "scpack/minimize/fire.hpp"
+#include "scpack/minimize/fire2.hpp"
 #include "scpack/minimize/minimizer.hpp"
 #include "scpack/observables/contact_stats.hpp"
 #include "scpack/packing.hpp"

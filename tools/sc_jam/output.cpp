@@ -290,6 +290,7 @@ void write_checkpoint(std::string const& path, Checkpoint const& c, std::string 
         h5::write_scalar<long long>(g, "fire_resets", fs.resets);
         double const mix[4] = {fs.mix_v, fs.mix_f, fs.mix_l, fs.mix_t};
         h5::write(g, "fire_mix", mix, {4});
+        h5::write_scalar(g, "fire_backtrack", fs.backtrack);
         double const red[6] = {fs.energy, fs.ekin, fs.power, fs.max_force2, fs.max_torque2, fs.max_move};
         h5::write(g, "fire_reductions", red, {6});
         h5::write_scalar(g, "energy_at_last_check", c.resume.energy_at_last_check);
@@ -337,6 +338,7 @@ Checkpoint read_checkpoint(std::string const& path, std::string& config_given, s
     fs.mix_f = mix[1];
     fs.mix_l = mix[2];
     fs.mix_t = mix[3];
+    fs.backtrack = h5::read_scalar<double>(f, "/checkpoint/fire_backtrack");
     fs.energy = red[0];
     fs.ekin = red[1];
     fs.power = red[2];

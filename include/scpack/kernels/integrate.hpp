@@ -31,11 +31,12 @@ template <class Real> struct Drift
         minimize::FireState<Real> const& f = *fire;
         Real const dt = f.dt;
         Vec3<Real> const F = p.force[i], T = p.torque[i];
+        Vec3<Real> const x_start = p.pos[i] + f.backtrack * p.vel[i];
         Vec3<Real> v = f.mix_v * p.vel[i] + f.mix_f * F;
         Vec3<Real> const L_old = f.mix_l * p.angmom[i] + f.mix_t * T;
         v += (Real(0.5) * dt * inv_mass) * F;
         Vec3<Real> L = L_old + (Real(0.5) * dt) * T;
-        Vec3<Real> const x = box.wrap(p.pos[i] + dt * v);
+        Vec3<Real> const x = box.wrap(x_start + dt * v);
         Quat<Real> const q = rotate_step(p.quat[i], L_old, L, p.inv_inertia[i], dt);
         Vec3<Real> const u = body_axis(q);
         L = remove_axial(L, u); // no spin about the own axis

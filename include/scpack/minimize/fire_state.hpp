@@ -17,6 +17,8 @@ template <class Real> struct FireState
     // Velocity update applied at the start of the next step (FIRE mixing, or zeroing):
     //   v <- mix_v v + mix_f F,   L <- mix_l L + mix_t tau
     Real mix_v = Real(1), mix_f = Real(0), mix_l = Real(1), mix_t = Real(0);
+    // Centres are first moved by backtrack * v (FIRE 2.0's half-step back; 0 for FIRE)
+    Real backtrack = Real(0);
 
     // Reductions of the last step (after the full velocity-Verlet step, before mixing)
     Real energy = Real(0);
