@@ -13,6 +13,8 @@ fi
 for s in "$@"; do
   case $s in
     tests) (cd build-gpu && OMP_NUM_THREADS=16 ctest --output-on-failure -j4 > "$OUT/ctest.log" 2>&1; tail -25 "$OUT/ctest.log");;
+    study) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --quick --out "$OUT/study.jsonl" 2>&1 | tail -5;;
+    study-full) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     *) python3 benchmarks/run_all.py --build build-gpu --suite "$s" --threads 16 --out "$OUT/bench_$s.jsonl" 2>&1 | tail -40;;
   esac
 done

@@ -1,0 +1,154 @@
+#!/usr/bin/env python3
+"""Speed against accuracy: method variants on fixed scenes, against a tight reference.
+
+    python3 benchmarks/study.py run   --bench build/benchmarks/bench_fire_cuda --out study.jsonl [--quick]
+    python3 benchmarks/study.py chart --in study.jsonl --png benchmarks/study.png --md benchmarks/study_table.md
+
+`run` minimises every scene once per variant (bench_fire converge, one JSON line each) and once
+with the reference: the default method with tolerances far tighter, in double precision.
+`chart` (needs matplotlib) computes the errors of E/N, p, z and f against the reference of the
+same scene, writes a markdown table, and draws time against error per scene with the Pareto
+front and the default marked.
+"""
+import argparse
+import json
+import subprocess
+import sys
+
+DEFAULT = {}
+REFERENCE = {"etol": "1e-10", "rtol": "1e-7", "ekin": "1e-18"}
+# one factor at a time around the default (include/scpack defaults, README)
+VARIANTS = {
+    "default": {},
+    "exact": {"rule": "exact"},
+    "theta=0.02": {"theta": "0.02"},
+    "theta=0.05": {"theta": "0.05"},
+    "theta=0.2": {"theta": "0.2"},
+    "theta=0.3": {"theta": "0.3"},
+    "smooth 0.1": {"rule": "smooth", "theta": "0.1"},
+    "miss 0.1": {"rule": "miss", "theta": "0.1"},
+    "dt=0.01/0.1": {"dt": "0.01", "dtmax": "0.1"},
+    "dt=0.02/0.4": {"dtmax": "0.4"},
+    "fire2": {"policy": "fire2"},
+    "loose tol": {"etol": "1e-5", "rtol": "1e-2"},
+    "tight tol": {"etol": "1e-8", "rtol": "1e-5"},
+    "float": {"precision": "float"},
+    "skin=0.15": {"skin": "0.15"},
+    "skin=0.8": {"skin": "0.8"},
+}
+QUICK = ["default", "exact", "theta=0.02", "theta=0.3", "dt=0.02/0.4", "fire2", "loose tol", "float", "skin=0.8"]
+
+
+def scenes(quick):
+    # (alpha, N, phi): phi at three distances above jamming (benchmarks/RESULTS.md, scan)
+    s = [(10, 3072, 0.40), (10, 3072, 0.45), (10, 3072, 0.52),
+         (20, 3072, 0.22), (20, 3072, 0.25), (20, 3072, 0.29),
+         (40, 6144, 0.115), (40, 6144, 0.13), (40, 6144, 0.15)]
+    return [x for x in s if x[2] in (0.45, 0.25, 0.13)] if quick else s
+
+
+def run(a):
+    names = QUICK if a.quick else list(VARIANTS)
+    for alpha, n, phi in scenes(a.quick):
+        for name in ["reference"] + names:
+            opts = REFERENCE if name == "reference" else VARIANTS[name]
+            cmd = [a.bench, "converge", str(n), str(alpha), str(phi), str(a.max_steps)]
+            if a.threads:
+                cmd.append(str(a.threads))
+            cmd += ["%s=%s" % kv for kv in opts.items()]
+            try:
+                p = subprocess.run(cmd, capture_output=True, text=True, timeout=a.timeout)
+                line = next((l for l in p.stdout.splitlines() if l.startswith("{")), None)
+                d = json.loads(line) if line else {"error": p.stderr[-300:]}
+            except subprocess.TimeoutExpired:
+                d = {"error": "timeout"}
+            d.update({"variant": name, "scene": "alpha=%g phi=%g N=%d" % (alpha, phi, n), "cmd": " ".join(cmd)})
+            print(json.dumps(d), flush=True)
+            with open(a.out, "a") as f:
+                f.write(json.dumps(d) + "\n")
+
+
+def chart(a):
+    rows = [json.loads(l) for l in open(a.inp) if l.strip()]
+    by_scene = {}
+    for r in rows:
+        by_scene.setdefault(r["scene"], {})[r["variant"]] = r
+    lines = ["| scene | variant | status | steps | time (s) | err E/N | err p | err z | err f | res F | res tau |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    pts = {}
+    for scene, vs in by_scene.items():
+        ref = vs.get("reference")
+        if not ref or "error" in ref:
+            continue
+        for name, r in vs.items():
+            if "error" in r or name == "reference":
+                continue
+            eE = abs(r["e_per_n"] - ref["e_per_n"]) / max(ref["e_per_n"], 1e-300)
+            ep = abs(r["p"] - ref["p"]) / max(ref["p"], 1e-300)
+            ez = abs(r["z"] - ref["z"])
+            ef = abs(r["f"] - ref["f"])
+            err = max(eE, ep)
+            ok = r["status"] == "converged"
+            pts.setdefault(scene, []).append((name, r["seconds"], err, ok))
+            lines.append("| %s | %s | %s | %d | %.3g | %.2e | %.2e | %.3f | %.3f | %.1e | %.1e |" % (
+                scene, name, r["status"], r["steps"], r["seconds"], eE, ep, ez, ef,
+                r["residual_force"], r["residual_torque"]))
+    open(a.md, "w").write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib missing: table only", file=sys.stderr)
+        return
+    k = len(pts)
+    cols = min(3, k)
+    fig, axes = plt.subplots((k + cols - 1) // cols, cols, figsize=(5 * cols, 4 * ((k + cols - 1) // cols)),
+                             squeeze=False)
+    for ax, (scene, p) in zip(axes.flat, sorted(pts.items())):
+        for name, t, e, ok in p:
+            e = max(e, 1e-12)
+            ax.scatter(t, e, marker="o" if ok else "x", color="C3" if name == "default" else "C0", zorder=3)
+            ax.annotate(name, (t, e), fontsize=6, xytext=(2, 2), textcoords="offset points")
+        # Pareto front of converged variants: no other is both faster and more accurate
+        conv = sorted([(t, max(e, 1e-12)) for _, t, e, ok in p if ok])
+        front, best = [], float("inf")
+        for t, e in conv:
+            if e < best:
+                front.append((t, e))
+                best = e
+        if front:
+            ax.step([f[0] for f in front], [f[1] for f in front], where="post", color="C2", lw=1)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(scene, fontsize=9)
+        ax.set_xlabel("time to converge (s)")
+        ax.set_ylabel("max rel. error of E/N, p vs reference")
+    for ax in list(axes.flat)[k:]:
+        ax.axis("off")
+    fig.suptitle("speed vs accuracy (o converged, x not; red: default; green: Pareto front)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(a.png, dpi=90)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("run")
+    r.add_argument("--bench", required=True)
+    r.add_argument("--out", default="study.jsonl")
+    r.add_argument("--quick", action="store_true")
+    r.add_argument("--threads", type=int, default=0)
+    r.add_argument("--max-steps", type=int, default=400000)
+    r.add_argument("--timeout", type=int, default=240)
+    c = sub.add_parser("chart")
+    c.add_argument("--in", dest="inp", required=True)
+    c.add_argument("--png", default="benchmarks/study.png")
+    c.add_argument("--md", default="benchmarks/study_table.md")
+    a = ap.parse_args()
+    run(a) if a.cmd == "run" else chart(a)
+
+
+if __name__ == "__main__":
+    main()
