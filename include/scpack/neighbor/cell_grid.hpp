@@ -2,10 +2,12 @@
 // Index maths of the cell grid used to build the Verlet list (pure host/device functions).
 //
 // Cells are laid out in fractional coordinates of the (possibly tilted) box, so the grid
-// follows the Lees-Edwards tilt. A cell is at least `reach` wide measured normal to its faces,
-// where reach = l_max + d_max + skin is the largest centre distance at which two rods can
-// come within d_ij + skin. The stencil is the 3 x 3 x 3 block of cells around a rod's cell;
-// with fewer than 3 cells along a direction the stencil shrinks so no cell is visited twice.
+// follows the Lees-Edwards tilt. reach = l_max + d_max + skin is the largest centre distance
+// at which two rods can come within d_ij + skin. A cell is at least reach / span wide measured
+// normal to its faces, and the stencil is the (2 span + 1)^3 block of cells around a rod's
+// cell; with fewer than 2 span + 1 cells along a direction the stencil is that whole row, so
+// no cell is visited twice. span = 2 searches about half the volume span = 1 does, which
+// matters for long rods, whose reach is large against the box (measured: benchmarks/RESULTS.md).
 
 #include <cmath>
 
@@ -18,6 +20,7 @@ namespace scpack::neighbor
 template <class Real> struct CellGrid
 {
     int n[3] = {1, 1, 1};
+    int span = 1;
     box::PeriodicBox<Real> box{};
 
     SCPACK_INLINE int total() const { return n[0] * n[1] * n[2]; }
@@ -37,22 +40,26 @@ template <class Real> struct CellGrid
 
     SCPACK_INLINE int flat(int cx, int cy, int cz) const { return (cz * n[1] + cy) * n[0] + cx; }
 
-    // Stencil offsets along direction k: {-1, 0, 1}, {0, 1} or {0} for n >= 3, 2, 1 cells.
-    SCPACK_INLINE int offset_lo(int k) const { return n[k] >= 3 ? -1 : 0; }
-    SCPACK_INLINE int offset_hi(int k) const { return n[k] >= 2 ? 1 : 0; }
+    // Stencil offsets along direction k: -span..span, or the whole row 0..n-1 if it is shorter.
+    SCPACK_INLINE int offset_lo(int k) const { return n[k] >= 2 * span + 1 ? -span : 0; }
+    SCPACK_INLINE int offset_hi(int k) const { return n[k] >= 2 * span + 1 ? span : n[k] - 1; }
 
     SCPACK_INLINE int wrap(int c, int k) const
     {
-        return c < 0 ? c + n[k] : (c >= n[k] ? c - n[k] : c);
+        c %= n[k];
+        return c < 0 ? c + n[k] : c;
     }
 };
 
-// Grid with cells at least `reach` thick; the x-faces of a tilted box are closer together by
-// 1/sqrt(1 + gamma^2).
-template <class Real> inline CellGrid<Real> make_cell_grid(box::PeriodicBox<Real> const& b, Real reach)
+// Grid with cells at least reach / span thick; the x-faces of a tilted box are closer together
+// by 1/sqrt(1 + gamma^2).
+template <class Real>
+inline CellGrid<Real> make_cell_grid(box::PeriodicBox<Real> const& b, Real reach, int span = 2)
 {
     CellGrid<Real> g;
     g.box = b;
+    g.span = span;
+    reach /= Real(span);
     Real const thick_x = b.edge / std::sqrt(Real(1) + b.strain * b.strain);
     Real const thick[3] = {thick_x, b.edge, b.edge};
     for (int k = 0; k < 3; ++k)
