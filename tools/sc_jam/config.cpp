@@ -133,7 +133,7 @@ std::vector<Key> const& keys()
         // --- run -----------------------------------------------------------------------------
         REAL("run", "dt", 0.02, "initial time step, units of sqrt(m/k_n) (> 0)", params.dt),
         REAL("run", "mass", 1.0, "mass of every rod (> 0)", params.mass),
-        REAL("run", "skin", 0.3, "Verlet-list skin, units of length (> 0)", params.skin),
+        REAL("run", "skin", 0.3, "Verlet-list skin, units of length (> 0; 0.8 is faster for alpha >= 10 in large boxes)", params.skin),
         INT("run", "max_steps", 2000000, "step cap; reaching it ends as not_converged (>= 1)", params.max_steps),
         INT("run", "check_interval", 500, "steps between host checks = the stopping-rule window (>= 1)",
             params.check_interval),

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <iostream>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -48,7 +49,7 @@ template <class Real, class Policy = Fire<Real>> struct MinimizeParams
     typename Policy::Params policy{};
     Real dt = Real(0.02);        // initial time step (units of sqrt(m / k_n))
     Real mass = Real(1);         // every rod (the paper's choice)
-    Real skin = Real(0.3);       // Verlet skin (units of length)
+    Real skin = Real(0.3);       // Verlet skin (units of length); 0.8 is faster for alpha >= 10 (RESULTS.md)
     long long max_steps = 2000000;
     int check_interval = 500;    // steps between host checks (and the stopping-rule window)
     Real energy_rel_tol = Real(1e-6); // paper: relative change of E over a window
@@ -145,6 +146,10 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
             }
             if (check_stop(fs, res))
                 break;
+            // A fresh list and forces at every check boundary: a resumed run rebuilds there too,
+            // and on CUDA the force sums' order depends on the list layout (threads of a tile
+            // split the list), so this keeps resumed and uninterrupted runs bit-identical.
+            refresh_forces();
             // every decision of this check is made: the state is a clean resume point
             if (on_check)
                 on_check(*this);
@@ -387,6 +392,12 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
             fail("energy_rel_tol", prm_.energy_rel_tol, "below what this precision resolves (8 epsilon)");
         if (double(prm_.residual_tol) < std::sqrt(eps))
             fail("residual_tol", prm_.residual_tol, "below what this precision resolves (sqrt(epsilon))");
+        // Measured (benchmarks/RESULTS.md): single precision floors at residuals of 2e-3 to 4e-3
+        // near jamming at N ~ 3000, alpha 10-20, so tighter requests usually end not_converged.
+        if (sizeof(Real) == 4 && double(prm_.residual_tol) < 1e-2)
+            std::clog << "scpack::Minimizer: warning: residual_tol = " << double(prm_.residual_tol)
+                      << " in single precision: residuals floor at 2e-3 to 4e-3 near jamming for N ~ 3000 "
+                         "(benchmarks/RESULTS.md); expect not_converged\n";
     }
 
     ParticleView<Real> view()
@@ -539,8 +550,9 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
                                   CombineStepSums<Real>{}, be_.data(sums_));
     }
 
-    // Forces of the current configuration with a fresh neighbour list (no time step).
-    void initial_forces()
+    // Forces, torques and energies of the current configuration with a fresh neighbour list
+    // (no time step, FIRE state untouched).
+    void refresh_forces()
     {
         flag_rebuild();
         while (true)
@@ -553,6 +565,12 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
             if (!handle_overflow())
                 break;
         }
+    }
+
+    // refresh_forces() and the energy and residuals of the FIRE state from them.
+    void initial_forces()
+    {
+        refresh_forces();
         reduce_sums();
         StepSums<Real> s = be_.read(be_.data(sums_));
         FireState<Real> fs = be_.read(be_.data(fire_));
