@@ -49,8 +49,11 @@ set_tests_properties(omp_1thread PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 add_test(NAME omp_2threads COMMAND scpack_tests_omp)
 set_tests_properties(omp_2threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
 
+# Thrust against the OpenMP backend: only in the Thrust executables.
+set(thrust_only_srcs test_cross_backend.cpp)
+
 if(TARGET scpack_thrust_omp)
-  add_executable(scpack_tests_thrust_omp ${backend_srcs} ${SCPACK_CATCH_MAIN_SRC})
+  add_executable(scpack_tests_thrust_omp ${backend_srcs} ${thrust_only_srcs} ${SCPACK_CATCH_MAIN_SRC})
   target_link_libraries(scpack_tests_thrust_omp PRIVATE scpack_thrust_omp ${SCPACK_CATCH_MAIN})
   target_include_directories(scpack_tests_thrust_omp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(scpack_tests_thrust_omp PRIVATE SCPACK_TEST_BACKEND_THRUST)
@@ -60,7 +63,7 @@ endif()
 
 if(TARGET scpack_thrust_cuda)
   # the same test sources, compiled by nvcc
-  foreach(src IN LISTS backend_srcs)
+  foreach(src IN LISTS backend_srcs thrust_only_srcs)
     get_filename_component(stem ${src} NAME_WE)
     set(cu ${CMAKE_CURRENT_BINARY_DIR}/cuda/${stem}.cu)
     file(CONFIGURE OUTPUT ${cu} CONTENT "#include \"${CMAKE_CURRENT_SOURCE_DIR}/${src}\"\n")

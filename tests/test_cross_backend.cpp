@@ -1,0 +1,83 @@
+// Cross-backend agreement (issue 4): the Thrust backend (OpenMP device system, or CUDA)
+// against the OpenMP backend on the same initial configuration. Built only into the Thrust
+// test executables.
+#include "catch_compat.hpp"
+
+#include <cmath>
+
+#include "harness/test_backend.hpp"
+#include "scpack/backends/openmp.hpp"
+#include "scpack/scpack.hpp"
+
+using namespace scpack;
+
+namespace
+{
+Packing<double> scene(double alpha, double phi, int n, std::uint64_t seed)
+{
+    init::RandomPackingSpec s;
+    s.n = n;
+    s.alpha = alpha;
+    s.phi = phi;
+    s.seed = seed;
+    return init::random_packing(s);
+}
+} // namespace
+
+TEST_CASE("forces, torques and energy agree with the OpenMP backend to round-off", "[cross-backend]")
+{
+    for (double alpha : {4.0, 10.0})
+    {
+        auto const p = alpha == 4.0 ? scene(4, 0.6, 512, 11) : scene(10, 0.4, 1024, 12);
+        minimize::MinimizeParams<double> prm;
+        minimize::Minimizer<backends::OpenMP> a(backends::OpenMP(), p, prm);
+        minimize::Minimizer<TestBackend> b(make_test_backend(), p, prm);
+        std::vector<Vec3<double>> fa, ta, fb, tb;
+        a.forces(fa, ta);
+        b.forces(fb, tb);
+        REQUIRE(fa.size() == fb.size());
+        double fscale = 0, tscale = 0, df = 0, dt = 0;
+        for (std::size_t i = 0; i < fa.size(); ++i)
+        {
+            fscale = std::max(fscale, norm(fa[i]));
+            tscale = std::max(tscale, norm(ta[i]));
+            df = std::max(df, norm(fa[i] - fb[i]));
+            dt = std::max(dt, norm(ta[i] - tb[i]));
+        }
+        INFO("alpha " << alpha << ": max |dF| " << df << " of " << fscale << ", max |dtau| " << dt << " of " << tscale);
+        REQUIRE(fscale > 0);
+        REQUIRE(df <= 1e-12 * fscale);
+        REQUIRE(dt <= 1e-12 * tscale);
+        double const ea = a.fire_state().energy, eb = b.fire_state().energy;
+        REQUIRE(eb == Approx(ea).epsilon(1e-12));
+        // and the contact lists: same pairs, same overlaps
+        auto const ca = a.contacts(), cb = b.contacts();
+        REQUIRE(ca.size() == cb.size());
+        for (std::size_t k = 0; k < ca.size(); ++k)
+        {
+            REQUIRE(ca[k].i == cb[k].i);
+            REQUIRE(ca[k].j == cb[k].j);
+            REQUIRE(cb[k].overlap == Approx(ca[k].overlap).epsilon(1e-10));
+        }
+    }
+}
+
+TEST_CASE("minimised packings agree in status, z, f and p", "[cross-backend]")
+{
+    // The backends reduce in different orders, so trajectories part after many steps and the
+    // packings are different minima of the same start: the tolerances are those of
+    // packing-to-packing variation at this size (N = 512), not round-off.
+    auto const p = scene(4, 0.65, 512, 1);
+    minimize::MinimizeParams<double> prm;
+    minimize::Minimizer<backends::OpenMP> a(backends::OpenMP(), p, prm);
+    minimize::Minimizer<TestBackend> b(make_test_backend(), p, prm);
+    auto const ra = a.minimize(), rb = b.minimize();
+    REQUIRE(ra.status == minimize::Status::converged);
+    REQUIRE(rb.status == ra.status);
+    auto const oa = observables::compute_observables(a.packing(), a.contacts(), 1.0);
+    auto const ob = observables::compute_observables(b.packing(), b.contacts(), 1.0);
+    INFO("z " << oa.z << " / " << ob.z << ", f " << oa.f << " / " << ob.f << ", p " << oa.p << " / " << ob.p);
+    REQUIRE(std::abs(oa.z - ob.z) < 0.3);
+    REQUIRE(std::abs(oa.f - ob.f) < 0.05);
+    REQUIRE(ob.p == Approx(oa.p).epsilon(0.2));
+}
