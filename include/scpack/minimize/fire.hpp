@@ -46,20 +46,11 @@ template <class Real> struct Fire
         {
             FireState<Real>& f = *state;
             StepSums<Real> const s = *sums;
-            f.step += 1;
-            f.energy = s.energy;
-            f.ekin = s.ekin;
-            f.power = s.power;
-            f.max_force2 = s.max_force2;
-            f.max_torque2 = s.max_torque2;
-            f.max_move = s.max_move > f.max_move ? s.max_move : f.max_move;
+            record_step(f, s);
             if (s.power > Real(0))
             {
                 Real const a = f.alpha;
-                f.mix_v = Real(1) - a;
-                f.mix_f = s.f2 > Real(0) ? a * std::sqrt(s.v2 / s.f2) : Real(0);
-                f.mix_l = Real(1) - a;
-                f.mix_t = s.t2 > Real(0) ? a * std::sqrt(s.l2 / s.t2) : Real(0);
+                set_fire_mixing(f, s, a);
                 if (f.n_positive > p.n_min)
                 {
                     Real const dt = f.dt * p.f_inc;

@@ -44,21 +44,12 @@ template <class Real> struct Fire2
         {
             FireState<Real>& f = *state;
             StepSums<Real> const s = *sums;
-            f.step += 1;
-            f.energy = s.energy;
-            f.ekin = s.ekin;
-            f.power = s.power;
-            f.max_force2 = s.max_force2;
-            f.max_torque2 = s.max_torque2;
-            f.max_move = s.max_move > f.max_move ? s.max_move : f.max_move;
+            record_step(f, s);
             f.backtrack = Real(0);
             if (s.power > Real(0))
             {
                 Real const a = f.alpha;
-                f.mix_v = Real(1) - a;
-                f.mix_f = s.f2 > Real(0) ? a * std::sqrt(s.v2 / s.f2) : Real(0);
-                f.mix_l = Real(1) - a;
-                f.mix_t = s.t2 > Real(0) ? a * std::sqrt(s.l2 / s.t2) : Real(0);
+                set_fire_mixing(f, s, a);
                 f.n_positive += 1;
                 if (f.n_positive > p.n_delay)
                 {

@@ -1,6 +1,8 @@
 #pragma once
 // FIRE's scalar state, kept in device memory so that no step needs the host.
 
+#include <cmath>
+
 #include "scpack/core/macros.hpp"
 
 namespace scpack::minimize
@@ -64,5 +66,27 @@ template <class Real> struct CombineStepSums
         return c;
     }
 };
+
+// Every policy's Decide starts here: count the step and keep its reductions.
+template <class Real> SCPACK_INLINE void record_step(FireState<Real>& f, StepSums<Real> const& s)
+{
+    f.step += 1;
+    f.energy = s.energy;
+    f.ekin = s.ekin;
+    f.power = s.power;
+    f.max_force2 = s.max_force2;
+    f.max_torque2 = s.max_torque2;
+    f.max_move = s.max_move > f.max_move ? s.max_move : f.max_move;
+}
+
+// FIRE mixing with parameter a, for translations and rotations separately:
+//   v <- (1 - a) v + a |v| F/|F|,   L <- (1 - a) L + a |L| tau/|tau|
+template <class Real> SCPACK_INLINE void set_fire_mixing(FireState<Real>& f, StepSums<Real> const& s, Real a)
+{
+    f.mix_v = Real(1) - a;
+    f.mix_f = s.f2 > Real(0) ? a * std::sqrt(s.v2 / s.f2) : Real(0);
+    f.mix_l = Real(1) - a;
+    f.mix_t = s.t2 > Real(0) ? a * std::sqrt(s.l2 / s.t2) : Real(0);
+}
 
 } // namespace scpack::minimize

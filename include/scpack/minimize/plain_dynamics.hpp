@@ -25,13 +25,7 @@ template <class Real> struct PlainDynamics
         {
             FireState<Real>& f = *state;
             StepSums<Real> const s = *sums;
-            f.step += 1;
-            f.energy = s.energy;
-            f.ekin = s.ekin;
-            f.power = s.power;
-            f.max_force2 = s.max_force2;
-            f.max_torque2 = s.max_torque2;
-            f.max_move = s.max_move > f.max_move ? s.max_move : f.max_move;
+            record_step(f, s);
             f.mix_v = f.mix_l = Real(1);
             f.mix_f = f.mix_t = Real(0);
         }
