@@ -6,7 +6,8 @@
 //       time from random start to the stopping criteria, and the packing's observables
 // Options (method variants for the speed-accuracy study): policy=fire|fire2,
 // precision=double|float, rule=exact|linear|smooth|miss, theta=, dt=, dtmax=, etol=, rtol=,
-// ekin=, skin=, seed=, check=.
+// ekin=, skin=, seed=, check=; lanes= (CUDA: threads per rod in the neighbour build, 0 = auto,
+// 1 = one thread per rod), fuse=0|1 (CUDA: reduction and FIRE decision in one kernel).
 // Prints one JSON object per run (collected by benchmarks/run_all.py and study.py).
 #include <chrono>
 #include <cstdio>
@@ -63,6 +64,8 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
     Backend be(threads);
 #if defined(SCPACK_BENCH_THRUST)
     be.set_group_size(group);
+    be.set_tile_lanes(int(o.num("lanes", 0)));
+    be.set_fuse_reductions(o.num("fuse", 1) != 0);
 #endif
     auto const packing = init::random_packing<Real>(spec);
     minimize::MinimizeParams<Real, Policy> prm;
@@ -91,6 +94,7 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
         m.run_steps(warmup);
         be.synchronize();
         long long const entries = m.neighbor_entries();
+        long long const rebuilds0 = m.rebuilds();
         auto const t0 = clock::now();
         m.run_steps(timed);
         auto const fs1 = m.fire_state(); // reads device state: synchronises
@@ -100,13 +104,13 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
         auto const c = m.contacts();
         std::printf("{\"mode\":\"steps\",\"backend\":\"%s\",\"device\":\"%s\",\"threads\":%d,\"group\":%d,"
                     "\"precision\":\"%s\",\"n\":%d,\"alpha\":%g,\"phi\":%g,\"box\":%g,\"grid\":%d,\"steps\":%lld,"
-                    "\"seconds\":%.6g,\"steps_per_s\":%.6g,\"us_per_step\":%.4g,\"pair_evals_per_s\":%.6g,"
-                    "\"list_entries\":%lld,\"contacts\":%zu,\"rebuilds\":%lld,\"e_per_n\":%.6e,\"max_force\":%.3e,"
-                    "\"device_gb\":%.3f}\n",
+                    "\"lanes\":%d,\"fuse\":%d,\"skin\":%g,\"seconds\":%.6g,\"steps_per_s\":%.6g,\"us_per_step\":%.4g,\"pair_evals_per_s\":%.6g,"
+                    "\"list_entries\":%lld,\"contacts\":%zu,\"rebuilds\":%lld,\"rebuilds_timed\":%lld,"
+                    "\"e_per_n\":%.6e,\"max_force\":%.3e,\"device_gb\":%.3f}\n",
                     Backend::name().c_str(), be.device().c_str(), be.threads(), group, prec, spec.n, spec.alpha,
-                    spec.phi, double(m.box().edge), m.grid().n[0], timed, secs, double(timed) / secs,
+                    spec.phi, double(m.box().edge), m.grid().n[0], timed, int(o.num("lanes", 0)), int(o.num("fuse", 1)), double(prm.skin), secs, double(timed) / secs,
                     secs / double(timed) * 1e6, 0.5 * double(entries + entries1) * double(timed) / secs, entries,
-                    c.size(), m.rebuilds(), double(fs1.energy) / spec.n, std::sqrt(double(fs1.max_force2)), mem);
+                    c.size(), m.rebuilds(), m.rebuilds() - rebuilds0, double(fs1.energy) / spec.n, std::sqrt(double(fs1.max_force2)), mem);
     }
     else
     {

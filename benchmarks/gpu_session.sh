@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One device call: configure and build everything with CUDA (sm_90), run the whole test suite
 # (CPU backends and the CUDA one), then the requested benchmark suite. Output under $OUT.
-#   bash benchmarks/gpu_session.sh [suite ...]     suites: see benchmarks/run_all.py
+#   bash benchmarks/gpu_session.sh [tests] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
+#   suites: see benchmarks/run_all.py. REBUILD=0 reuses an existing build-gpu.
 set -uo pipefail
 OUT=${OUT:-/tmp/out}; mkdir -p "$OUT"
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$OUT/gpu.txt"
@@ -15,6 +16,10 @@ for s in "$@"; do
     tests) (cd build-gpu && OMP_NUM_THREADS=16 ctest --output-on-failure -j4 > "$OUT/ctest.log" 2>&1; tail -25 "$OUT/ctest.log");;
     study) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --quick --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study-full) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --out "$OUT/study.jsonl" 2>&1 | tail -5;;
+    study=*) # study=ALPHAS[:BUDGET_S]: the full study on those alphas, seeds 1 and 2
+      spec=${s#study=}; al=${spec%%:*}; bud=${spec#*:}; [ "$bud" = "$spec" ] && bud=0
+      python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --alphas "$al" --seeds 1,2 \
+        --budget "$bud" --timeout 120 --out "$OUT/study.jsonl" 2>&1 | tail -3 | cut -c1-300;;
     *) python3 benchmarks/run_all.py --build build-gpu --suite "$s" --threads 16 --out "$OUT/bench_$s.jsonl" 2>&1 | tail -40;;
   esac
 done

@@ -6,8 +6,11 @@
 Suites
   cpu   FIRE steps/s on the OpenMP backend for N = 512 ... 6144, alpha = 10, 20, 40, at 1 and
         all threads, plus the time to converge of a paper-scale packing (N = 3072, alpha = 10).
-  gpu   the same on CUDA and on the OpenMP backend of the same host, N up to 1e6, pair
-        evaluations per second and device memory.
+  gpu   gpu-steps + gpu-cpu + gpu-converge (each fits one 600 s device call):
+        gpu-steps     CUDA steps/s, pair evaluations/s and device memory, N = 3072 ... 1e6,
+                      alpha = 10, 20, 40; the one-thread-per-rod build and skin 0.8 beside it
+        gpu-cpu       the OpenMP backend on all cores of the same host
+        gpu-converge  time from random start to the criterion, CUDA (and OpenMP once)
   scan  time to converge (and z, dz, p) over phi near jamming, to place "near jamming".
 Each run is one bench_fire process printing one JSON line; all lines go to --out.
 """
@@ -78,8 +81,8 @@ def main():
             f.write(json.dumps(r) + "\n")
         return r
 
-    steps_keys = ["backend", "threads", "n", "alpha", "phi", "steps_per_s", "us_per_step",
-                  "pair_evals_per_s", "list_entries", "contacts", "device_gb", "e_per_n"]
+    steps_keys = ["backend", "threads", "n", "alpha", "phi", "lanes", "fuse", "skin", "steps_per_s", "us_per_step",
+                  "pair_evals_per_s", "list_entries", "rebuilds_timed", "device_gb", "e_per_n"]
     conv_keys = ["backend", "threads", "n", "alpha", "phi", "status", "steps", "seconds",
                  "steps_per_s", "e_per_n", "residual_force", "residual_torque", "z", "dz", "p"]
 
@@ -103,20 +106,39 @@ def main():
         print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
         print(table([r for r in rows if r.get("mode") == "converge"], conv_keys))
 
-    if a.suite in ("gpu", "all"):
+    # The GPU suite in three parts, each within one device call (600 s): gpu = all three.
+    if a.suite in ("gpu", "gpu-steps", "all"):
         for alpha in (10, 20, 40):
             phi = NEAR_JAMMING[alpha]
             for n in (3072, 6144, 100000, 1000000):
                 if not fits(n, alpha, phi):
                     continue
-                timed = 20000 if n <= 6144 else (2000 if n <= 100000 else 300)
-                go(cuda, ["steps", n, alpha, phi, 2000 if n <= 6144 else 300, timed])
-                if n <= 100000:
-                    go(omp, ["steps", n, alpha, phi, 300, 300 if n <= 6144 else 30, a.threads])
-        for alpha, n in ((10, 3072), (20, 6144)):
-            go(cuda, ["converge", n, alpha, NEAR_JAMMING[alpha], 2000000])
-            go(omp, ["converge", n, alpha, NEAR_JAMMING[alpha], 2000000, a.threads], timeout=600)
+                warm, timed = (2000, 20000) if n <= 6144 else ((300, 2000) if n <= 100000 else (300, 300))
+                go(cuda, ["steps", n, alpha, phi, warm, timed])
+        # the neighbour build with one thread per rod (before the tiled build) and skin 0.8,
+        # on the same scenes, same call
+        for alpha, n in ((20, 6144), (10, 1000000)):
+            warm, timed = (2000, 20000) if n <= 6144 else (300, 300)
+            go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed, 0, 8, "lanes=1"])
+            go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed, 0, 8, "skin=0.8"])
+        # the reduction and FIRE decision as CUB's kernels plus a one-thread kernel (unfused)
+        go(cuda, ["steps", 6144, 10, NEAR_JAMMING[10], 2000, 20000, 0, 8, "fuse=0"])
+        # late in the relaxation (rebuilds rare): the force pass and the step floor
+        go(cuda, ["steps", 6144, 20, NEAR_JAMMING[20], 40000, 20000])
+        go(cuda, ["steps", 1000000, 10, NEAR_JAMMING[10], 3000, 1000])
         print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
+    if a.suite in ("gpu", "gpu-cpu", "all"):
+        for alpha in (10, 20, 40):
+            phi = NEAR_JAMMING[alpha]
+            for n in (3072, 6144, 100000):
+                if fits(n, alpha, phi):
+                    go(omp, ["steps", n, alpha, phi, 300 if n <= 6144 else 30, 300 if n <= 6144 else 30,
+                             a.threads])
+        print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
+    if a.suite in ("gpu", "gpu-converge", "all"):
+        for alpha, n in ((10, 3072), (10, 6144), (20, 3072), (20, 6144), (40, 6144), (20, 100000)):
+            go(cuda, ["converge", n, alpha, NEAR_JAMMING[alpha], 400000], timeout=240)
+        go(omp, ["converge", 3072, 20, NEAR_JAMMING[20], 400000, a.threads], timeout=240)
         print(table([r for r in rows if r.get("mode") == "converge"], conv_keys))
     bad = [r for r in rows if "error" in r]
     for r in bad:

@@ -37,21 +37,42 @@ VARIANTS = {
     "skin=0.8": {"skin": "0.8"},
 }
 QUICK = ["default", "exact", "theta=0.02", "theta=0.3", "dt=0.02/0.4", "fire2", "loose tol", "float", "skin=0.8"]
+# The full study in priority order: with --budget, what runs first survives a cut.
+PRIORITY = ["default", "fire2", "skin=0.8", "exact", "theta=0.02", "theta=0.3", "smooth 0.1", "miss 0.1",
+            "dt=0.01/0.1", "dt=0.02/0.4", "tight tol", "loose tol", "float", "skin=0.15", "theta=0.05",
+            "theta=0.2"]
 
 
-def scenes(quick):
+def scenes(quick, alphas=None):
     # (alpha, N, phi): phi at three distances above jamming (benchmarks/RESULTS.md, scan)
     s = [(10, 3072, 0.40), (10, 3072, 0.45), (10, 3072, 0.52),
          (20, 3072, 0.22), (20, 3072, 0.25), (20, 3072, 0.29),
          (40, 6144, 0.115), (40, 6144, 0.13), (40, 6144, 0.15)]
+    if alphas:
+        s = [x for x in s if x[0] in alphas]
     return [x for x in s if x[2] in (0.45, 0.25, 0.13)] if quick else s
 
 
 def run(a):
-    names = QUICK if a.quick else list(VARIANTS)
-    for alpha, n, phi in scenes(a.quick):
-        for name in ["reference"] + names:
-            opts = REFERENCE if name == "reference" else VARIANTS[name]
+    """Reference and default on every seed (they give the seed-to-seed spread, the noise floor
+    of every "error"), the other variants on the first seed; variant-major order, so a --budget
+    cut loses the least important variants on every scene rather than whole scenes."""
+    import time
+    t_start = time.time()
+    names = QUICK if a.quick else PRIORITY
+    seeds = [int(x) for x in a.seeds.split(",")]
+    alphas = [float(x) for x in a.alphas.split(",")] if a.alphas else None
+    sc = scenes(a.quick, alphas)
+    jobs = [("reference", x, sd) for sd in seeds for x in sc]
+    jobs += [("default", x, sd) for sd in seeds for x in sc]
+    jobs += [(name, x, seeds[0]) for name in names if name != "default" for x in sc]
+    for name, (alpha, n, phi), seed in jobs:
+        scene = "alpha=%g phi=%g N=%d" % (alpha, phi, n)
+        if a.budget and time.time() - t_start > a.budget:
+            d = {"error": "skipped: --budget %ds spent" % a.budget}
+        else:
+            opts = dict(REFERENCE if name == "reference" else VARIANTS[name])
+            opts["seed"] = str(seed)
             cmd = [a.bench, "converge", str(n), str(alpha), str(phi), str(a.max_steps)]
             if a.threads:
                 cmd.append(str(a.threads))
@@ -62,21 +83,33 @@ def run(a):
                 d = json.loads(line) if line else {"error": p.stderr[-300:]}
             except subprocess.TimeoutExpired:
                 d = {"error": "timeout"}
-            d.update({"variant": name, "scene": "alpha=%g phi=%g N=%d" % (alpha, phi, n), "cmd": " ".join(cmd)})
-            print(json.dumps(d), flush=True)
-            with open(a.out, "a") as f:
-                f.write(json.dumps(d) + "\n")
+            d["cmd"] = " ".join(cmd)
+        d.update({"variant": name, "scene": scene, "seed": seed})
+        print(json.dumps(d), flush=True)
+        with open(a.out, "a") as f:
+            f.write(json.dumps(d) + "\n")
 
 
 def chart(a):
     rows = [json.loads(l) for l in open(a.inp) if l.strip()]
-    by_scene = {}
+    by = {}  # (scene, seed) -> variant -> row
     for r in rows:
-        by_scene.setdefault(r["scene"], {})[r["variant"]] = r
-    lines = ["| scene | variant | status | steps | time (s) | err E/N | err p | err z | err f | res F | res tau |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
-    pts = {}
-    for scene, vs in by_scene.items():
+        by.setdefault((r["scene"], r.get("seed", 1)), {})[r["variant"]] = r
+    lines = ["| scene | seed | variant | status | steps | time (s) | err E/N | err p | err z | err f | res F | res tau |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    pts, spread = {}, {}
+    refs = {}
+    for (scene, seed), vs in by.items():
+        ref = vs.get("reference")
+        if ref and "error" not in ref:
+            refs.setdefault(scene, []).append(ref)
+    for scene, rs in refs.items():
+        # seed-to-seed spread of the tightly minimised references: the scale below which a
+        # variant's "error" is packing-to-packing variation, not the method's
+        if len(rs) > 1:
+            spread[scene] = max(max(abs(x["e_per_n"] - y["e_per_n"]) / max(y["e_per_n"], 1e-300),
+                                    abs(x["p"] - y["p"]) / max(y["p"], 1e-300)) for x in rs for y in rs if x is not y)
+    for (scene, seed), vs in sorted(by.items()):
         ref = vs.get("reference")
         if not ref or "error" in ref:
             continue
@@ -89,10 +122,14 @@ def chart(a):
             ef = abs(r["f"] - ref["f"])
             err = max(eE, ep)
             ok = r["status"] == "converged"
-            pts.setdefault(scene, []).append((name, r["seconds"], err, ok))
-            lines.append("| %s | %s | %s | %d | %.3g | %.2e | %.2e | %.3f | %.3f | %.1e | %.1e |" % (
-                scene, name, r["status"], r["steps"], r["seconds"], eE, ep, ez, ef,
+            label = name if seed == 1 else "%s (seed %d)" % (name, seed)
+            pts.setdefault(scene, []).append((label, r["seconds"], err, ok))
+            lines.append("| %s | %d | %s | %s | %d | %.3g | %.2e | %.2e | %.3f | %.3f | %.1e | %.1e |" % (
+                scene, seed, name, r["status"], r["steps"], r["seconds"], eE, ep, ez, ef,
                 r["residual_force"], r["residual_torque"]))
+    if spread:
+        lines += ["", "| scene | seed-to-seed spread of the reference (max rel. diff of E/N, p) |", "|---|---|"]
+        lines += ["| %s | %.2e |" % (k, v) for k, v in sorted(spread.items())]
     open(a.md, "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
     try:
@@ -109,7 +146,8 @@ def chart(a):
     for ax, (scene, p) in zip(axes.flat, sorted(pts.items())):
         for name, t, e, ok in p:
             e = max(e, 1e-12)
-            ax.scatter(t, e, marker="o" if ok else "x", color="C3" if name == "default" else "C0", zorder=3)
+            ax.scatter(t, e, marker="o" if ok else "x", color="C3" if name.startswith("default") else "C0",
+                       zorder=3)
             ax.annotate(name, (t, e), fontsize=6, xytext=(2, 2), textcoords="offset points")
         # Pareto front of converged variants: no other is both faster and more accurate
         conv = sorted([(t, max(e, 1e-12)) for _, t, e, ok in p if ok])
@@ -120,6 +158,8 @@ def chart(a):
                 best = e
         if front:
             ax.step([f[0] for f in front], [f[1] for f in front], where="post", color="C2", lw=1)
+        if scene in spread:
+            ax.axhline(max(spread[scene], 1e-12), color="0.5", ls="--", lw=0.8)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_title(scene, fontsize=9)
@@ -127,7 +167,8 @@ def chart(a):
         ax.set_ylabel("max rel. error of E/N, p vs reference")
     for ax in list(axes.flat)[k:]:
         ax.axis("off")
-    fig.suptitle("speed vs accuracy (o converged, x not; red: default; green: Pareto front)", fontsize=10)
+    fig.suptitle("speed vs accuracy (o converged, x not; red: default; green: Pareto front; "
+                 "dashed: seed-to-seed spread)", fontsize=10)
     fig.tight_layout()
     fig.savefig(a.png, dpi=90)
 
@@ -142,6 +183,9 @@ def main():
     r.add_argument("--threads", type=int, default=0)
     r.add_argument("--max-steps", type=int, default=400000)
     r.add_argument("--timeout", type=int, default=240)
+    r.add_argument("--seeds", default="1", help="comma-separated seeds (reference and default on each)")
+    r.add_argument("--alphas", default="", help="comma-separated subset of alpha = 10, 20, 40")
+    r.add_argument("--budget", type=int, default=0, help="stop starting runs after this many seconds")
     c = sub.add_parser("chart")
     c.add_argument("--in", dest="inp", required=True)
     c.add_argument("--png", default="benchmarks/study.png")

@@ -55,6 +55,9 @@ class OpenMP
     // A grouped functor (partial/combine/finish) run with one thread per index.
     template <class F> void for_each_grouped(std::size_t n, F const& f) const { for_each(n, f); }
 
+    // A tiled functor (core/tile.hpp) run with a one-thread tile per index.
+    template <class F> void for_each_tiled(std::size_t n, int /*lanes_hint*/, F const& f) const { for_each(n, f); }
+
     template <class T, class F, class Op>
     void transform_reduce_into(std::size_t n, F const& f, T init, Op const& op, T* out) const
     {
@@ -76,6 +79,14 @@ class OpenMP
         for (std::size_t c = 0; c < chunks; ++c)
             acc = op(acc, part[c]);
         *out = acc;
+    }
+
+    // The reduction, then then(0) (the CUDA backend fuses the two into one kernel).
+    template <class T, class F, class Op, class Then>
+    void transform_reduce_then(std::size_t n, F const& f, T init, Op const& op, T* out, Then const& then) const
+    {
+        transform_reduce_into(n, f, init, op, out);
+        then(0);
     }
 
     // A batch of identical steps: on the host simply a loop.

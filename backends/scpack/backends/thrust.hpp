@@ -27,6 +27,8 @@
 #include <vector>
 
 #if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
+#include <cooperative_groups.h>
+#include <cub/block/block_reduce.cuh>
 #include <cub/device/device_reduce.cuh>
 #include <cuda_runtime.h>
 #define SCPACK_THRUST_CUDA 1
@@ -74,6 +76,81 @@ template <int G, class F> __global__ void grouped_kernel(long long n, F f)
         p = F::combine(p, shfl_down_pod(p, d, G));
     if (active && lane == 0)
         f.finish(int(i), p);
+}
+
+// transform_reduce_then in one kernel: every block reduces a contiguous chunk (each thread its
+// strided share, in index order; then cub::BlockReduce, whose order is fixed for a fixed block
+// size); the last block to finish (threadfence + ticket) combines the block partials in block
+// order, stores the result, resets the ticket and runs `then(0)`. Deterministic, and one graph
+// node instead of CUB's two plus a one-thread kernel.
+template <int Block, class T, class F, class Op, class Then>
+__global__ void reduce_then_kernel(long long n, long long chunk, F f, T init, Op op, T* out, Then then, T* partials,
+                                   unsigned* ticket)
+{
+    using Reduce = cub::BlockReduce<T, Block>;
+    __shared__ typename Reduce::TempStorage temp;
+    __shared__ bool last;
+    long long const lo = static_cast<long long>(blockIdx.x) * chunk;
+    long long const hi = lo + chunk < n ? lo + chunk : n;
+    T acc = init;
+    for (long long i = lo + threadIdx.x; i < hi; i += Block)
+        acc = op(acc, f(int(i)));
+    T const block_total = Reduce(temp).Reduce(acc, op);
+    if (threadIdx.x == 0)
+    {
+        partials[blockIdx.x] = block_total;
+        __threadfence();
+        last = atomicAdd(ticket, 1u) == gridDim.x - 1;
+    }
+    __syncthreads();
+    if (!last)
+        return;
+    __threadfence();
+    T all = init;
+    for (unsigned b = threadIdx.x; b < gridDim.x; b += Block)
+        all = op(all, partials[b]); // written by other blocks before their fence and ticket
+    __syncthreads();
+    T const total = Reduce(temp).Reduce(all, op);
+    if (threadIdx.x == 0)
+    {
+        *out = total;
+        *ticket = 0;
+        then(0);
+    }
+}
+
+// The core/tile.hpp interface on a cooperative-groups tile of G threads.
+template <int G> struct CudaTile
+{
+    cooperative_groups::thread_block_tile<G> t;
+    __host__ __device__ int rank() const
+    {
+#if defined(__CUDA_ARCH__)
+        return int(t.thread_rank());
+#else
+        return 0;
+#endif
+    }
+    __host__ __device__ int size() const { return G; }
+    __host__ __device__ unsigned ballot(bool pred) const
+    {
+#if defined(__CUDA_ARCH__)
+        return t.ballot(pred);
+#else
+        return pred ? 1u : 0u;
+#endif
+    }
+};
+
+// One tile of G threads per index; tiles never straddle indices, so a tile past the end
+// returns as a whole.
+template <int G, class F> __global__ void tiled_kernel(long long n, F f)
+{
+    auto t = cooperative_groups::tiled_partition<G>(cooperative_groups::this_thread_block());
+    long long const i = (static_cast<long long>(blockIdx.x) * blockDim.x + threadIdx.x) / G;
+    if (i >= n)
+        return;
+    f(int(i), CudaTile<G>{t});
 }
 } // namespace detail
 
@@ -222,6 +299,53 @@ class Thrust
 #endif
     }
 
+    // Tiled functor (core/tile.hpp). On CUDA a tile of 4..32 threads per index: lanes_hint
+    // (the functor's natural width, a power of two) raised until the launch fills the GPU.
+    template <class F> void for_each_tiled(std::size_t n, int lanes_hint, F const& f) const
+    {
+#if SCPACK_THRUST_CUDA
+        if (n == 0)
+            return;
+        if (res_->tile_lanes == 1)
+        {
+            for_each(n, f); // one thread per index (for comparison)
+            return;
+        }
+        int g = lanes_hint < 4 ? 4 : (lanes_hint > 32 ? 32 : lanes_hint);
+        while (g < 32 && static_cast<long long>(n) * g < res_->resident_threads())
+            g *= 2;
+        if (res_->tile_lanes > 1)
+            g = res_->tile_lanes;
+        long long const threads = static_cast<long long>(n) * g;
+        int const block = 256;
+        unsigned const blocks = unsigned((threads + block - 1) / block);
+        switch (g)
+        {
+        case 4: detail::tiled_kernel<4><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
+        case 8: detail::tiled_kernel<8><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
+        case 16: detail::tiled_kernel<16><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
+        default: detail::tiled_kernel<32><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
+        }
+        cuda_check(cudaGetLastError(), "tiled kernel launch");
+#else
+        (void)lanes_hint;
+        for_each(n, f);
+#endif
+    }
+
+    // Lanes per index in tiled kernels (CUDA): 0 = automatic, 1 = one thread per index, or
+    // 4, 8, 16, 32 fixed.
+    void set_tile_lanes(int g)
+    {
+#if SCPACK_THRUST_CUDA
+        if (g != 0 && g != 1 && g != 4 && g != 8 && g != 16 && g != 32)
+            throw std::invalid_argument("scpack::backends::Thrust: tile lanes must be 0, 1, 4, 8, 16 or 32");
+        res_->tile_lanes = g;
+#else
+        (void)g;
+#endif
+    }
+
     // Threads per rod in grouped kernels (CUDA): 1, 2, 4, 8, 16 or 32.
     void set_group_size(int g)
     {
@@ -258,6 +382,60 @@ class Thrust
 #else
         *out = thrust::transform_reduce(policy(), thrust::counting_iterator<int>(0),
                                         thrust::counting_iterator<int>(static_cast<int>(n)), f, init, op);
+#endif
+    }
+
+    // transform_reduce_into(), then then(0) on one thread once *out is written. On CUDA one
+    // kernel (detail::reduce_then_kernel); elsewhere the reduction and a one-index launch.
+    template <class T, class F, class Op, class Then>
+    void transform_reduce_then(std::size_t n, F const& f, T init, Op const& op, T* out, Then const& then) const
+    {
+#if SCPACK_THRUST_CUDA
+        constexpr int block = 256;
+        if (!res_->fuse_reductions)
+        {
+            transform_reduce_into(n, f, init, op, out);
+            for_each(1, then);
+            return;
+        }
+        long long const m = static_cast<long long>(n);
+        // about two blocks per SM, each a whole number of block-widths of indices
+        long long const max_blocks = res_->resident_threads() / 1024;
+        long long chunk = ((m + max_blocks - 1) / max_blocks + block - 1) / block * block;
+        chunk = chunk < block ? block : chunk;
+        unsigned const blocks = unsigned(m > 0 ? (m + chunk - 1) / chunk : 1);
+        std::size_t const bytes = std::size_t(blocks) * sizeof(T);
+        if (bytes > res_->partial_bytes || !res_->ticket)
+        {
+            if (res_->capturing)
+                throw std::runtime_error("scpack::backends::Thrust: reduction buffer grew during graph capture");
+            synchronize();
+            if (res_->partials)
+                cuda_check(cudaFree(res_->partials), "cudaFree");
+            cuda_check(cudaMalloc(&res_->partials, bytes), "cudaMalloc");
+            res_->partial_bytes = bytes;
+            if (!res_->ticket)
+            {
+                cuda_check(cudaMalloc(&res_->ticket, sizeof(unsigned)), "cudaMalloc");
+                cuda_check(cudaMemset(res_->ticket, 0, sizeof(unsigned)), "cudaMemset");
+            }
+        }
+        detail::reduce_then_kernel<block><<<blocks, block, 0, res_->stream>>>(
+            m, chunk, f, init, op, out, then, static_cast<T*>(res_->partials), res_->ticket);
+        cuda_check(cudaGetLastError(), "reduce-then kernel launch");
+#else
+        transform_reduce_into(n, f, init, op, out);
+        for_each(1, then);
+#endif
+    }
+
+    // Fuse reduction and decision into one kernel (CUDA; default on; off for comparison).
+    void set_fuse_reductions(bool on)
+    {
+#if SCPACK_THRUST_CUDA
+        res_->fuse_reductions = on;
+#else
+        (void)on;
 #endif
     }
 
@@ -324,8 +502,27 @@ class Thrust
         bool use_graphs = true;
         bool capturing = false;
         int group_size = 8;
+        int tile_lanes = 0;
+        bool fuse_reductions = true;
+        void* partials = nullptr;
+        std::size_t partial_bytes = 0;
+        unsigned* ticket = nullptr;
+        long long resident = 0; // threads the GPU holds at once (SMs x threads per SM)
         std::uint64_t graph_generation = ~std::uint64_t(0);
         std::map<int, cudaGraphExec_t> graphs;
+
+        long long resident_threads()
+        {
+            if (resident == 0)
+            {
+                int dev = 0, sms = 0, per_sm = 0;
+                cuda_check(cudaGetDevice(&dev), "cudaGetDevice");
+                cuda_check(cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, dev), "SM count");
+                cuda_check(cudaDeviceGetAttribute(&per_sm, cudaDevAttrMaxThreadsPerMultiProcessor, dev), "threads/SM");
+                resident = static_cast<long long>(sms) * per_sm;
+            }
+            return resident;
+        }
 
         void clear_graphs()
         {
@@ -338,6 +535,10 @@ class Thrust
             clear_graphs();
             if (temp)
                 cudaFree(temp);
+            if (partials)
+                cudaFree(partials);
+            if (ticket)
+                cudaFree(ticket);
             if (stream)
                 cudaStreamDestroy(stream);
         }

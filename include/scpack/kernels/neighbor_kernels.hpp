@@ -1,17 +1,24 @@
 #pragma once
 // Functors that rebuild the Verlet list on the device, written once for every backend.
 //
-// The three kernels run every step but return at once unless some rod has moved more than
-// half the skin (flag REBUILD_NEEDED, set by the drift kernel): that keeps the whole FIRE step
-// free of host decisions, so it can be captured in a CUDA graph.
-//   1. ClearCells:   zero the cell counters
-//   2. BinRods:      atomically append each rod to its cell (capacity-checked)
-//   3. BuildVerlet:  for each rod, scan the stencil, keep j with backbone distance < d_ij + skin,
-//                    sort the list by j (binning order is not deterministic, the list is)
+// They run every step but return at once unless some rod has moved more than half the skin
+// (flag REBUILD_NEEDED, set by the drift kernel): that keeps the whole FIRE step free of host
+// decisions, so it can be captured in a CUDA graph.
+//   1. BinRods:     atomically append each rod to its cell (capacity-checked); the counters
+//                   are zero on entry (ClearCells at setup, RebuildEpilogue after each build)
+//   2. SortCells:   sort each cell's slots by rod index -- atomic binning order is not
+//                   deterministic, the sorted cells are, and so is every list built from them
+//   3. BuildVerlet: for each rod, scan the stencil cells in a fixed order and keep j with
+//                   backbone distance < d_ij + skin. A tiled functor (core/tile.hpp): the
+//                   tile's lanes test one round of a cell's rods at once and compact the hits
+//                   with a ballot, so the list comes out in scan order whatever the tile size.
+//   4. RebuildEpilogue (in the force kernel) clears the cell counters; FinishRebuild (one
+//                   thread, after it) counts the rebuild and clears the flag.
 // Overflows set flag bits; the host grows the buffers and repeats the batch.
 
 #include "scpack/core/atomic.hpp"
 #include "scpack/core/error.hpp"
+#include "scpack/core/tile.hpp"
 #include "scpack/core/views.hpp"
 #include "scpack/geometry/segment_distance.hpp"
 #include "scpack/neighbor/cell_grid.hpp"
@@ -19,16 +26,12 @@
 namespace scpack::kernels
 {
 
+// Unconditional: used when the cell buffers are (re)allocated.
 struct ClearCells
 {
     int* cell_count;
-    int const* flags;
 
-    SCPACK_HD void operator()(int c) const
-    {
-        if (*flags & REBUILD_NEEDED)
-            cell_count[c] = 0;
-    }
+    SCPACK_HD void operator()(int c) const { cell_count[c] = 0; }
 };
 
 template <class Real> struct BinRods
@@ -53,6 +56,34 @@ template <class Real> struct BinRods
     }
 };
 
+struct SortCells
+{
+    int const* cell_count;
+    int* cell_slots;
+    int cell_capacity;
+    int const* flags;
+
+    SCPACK_HD void operator()(int c) const
+    {
+        if (!(*flags & REBUILD_NEEDED))
+            return;
+        int* s = cell_slots + c * cell_capacity;
+        int m = cell_count[c];
+        m = m < cell_capacity ? m : cell_capacity;
+        for (int a = 1; a < m; ++a) // insertion sort: a cell holds a few tens of rods
+        {
+            int const v = s[a];
+            int b = a - 1;
+            while (b >= 0 && s[b] > v)
+            {
+                s[b + 1] = s[b];
+                --b;
+            }
+            s[b + 1] = v;
+        }
+    }
+};
+
 template <class Real> struct BuildVerlet
 {
     Vec3<Real> const* pos;
@@ -71,16 +102,29 @@ template <class Real> struct BuildVerlet
     Vec3<Real>* ref_axis;
     int* flags;
 
-    SCPACK_HD void operator()(int i) const
+    // Whether j is within d_ij + skin of rod i (backbone distance, exact geometry).
+    SCPACK_HD bool near(Vec3<Real> const& xi, Vec3<Real> const& ui, Real hi, Real di, int j) const
+    {
+        Vec3<Real> const r0 = grid.box.min_image(xi - pos[j]);
+        Real const cut = Real(0.5) * (di + diam[j]) + skin;
+        Real const reach = hi + half_len[j] + cut;
+        if (norm2(r0) >= reach * reach)
+            return false;
+        auto const ca = geometry::closest_points_exact(r0, ui, hi, axis[j], half_len[j]);
+        return ca.dist2 < cut * cut;
+    }
+
+    template <class Tile> SCPACK_HD void operator()(int i, Tile const& tile) const
     {
         if (!(*flags & REBUILD_NEEDED))
             return;
+        int const lane = tile.rank(), lanes = tile.size();
         Vec3<Real> const xi = pos[i], ui = axis[i];
         Real const hi = half_len[i], di = diam[i];
         Vec3<Real> const f = grid.box.fractional(xi);
         int const c0[3] = {grid.coord(f.x, 0), grid.coord(f.y, 1), grid.coord(f.z, 2)};
         int* out = nbr_list + i * nbr_capacity;
-        int count = 0;
+        int count = 0; // the same on every lane of the tile
         for (int oz = grid.offset_lo(2); oz <= grid.offset_hi(2); ++oz)
             for (int oy = grid.offset_lo(1); oy <= grid.offset_hi(1); ++oy)
                 for (int ox = grid.offset_lo(0); ox <= grid.offset_hi(0); ++ox)
@@ -89,44 +133,77 @@ template <class Real> struct BuildVerlet
                                             grid.wrap(c0[2] + oz, 2));
                     int m = cell_count[c];
                     m = m < cell_capacity ? m : cell_capacity;
-                    for (int k = 0; k < m; ++k)
+                    int const* slots = cell_slots + c * cell_capacity;
+                    for (int base = 0; base < m; base += lanes)
                     {
-                        int const j = cell_slots[c * cell_capacity + k];
-                        if (j == i)
-                            continue;
-                        Vec3<Real> const r0 = grid.box.min_image(xi - pos[j]);
-                        Real const cut = Real(0.5) * (di + diam[j]) + skin;
-                        Real const reach = hi + half_len[j] + cut;
-                        if (norm2(r0) >= reach * reach)
-                            continue;
-                        auto const ca = geometry::closest_points_exact(r0, ui, hi, axis[j], half_len[j]);
-                        if (ca.dist2 >= cut * cut)
-                            continue;
-                        if (count < nbr_capacity)
-                            out[count] = j;
-                        ++count;
+                        int const k = base + lane;
+                        int const j = k < m ? slots[k] : i;
+                        bool const hit = j != i && near(xi, ui, hi, di, j);
+                        unsigned const mask = tile.ballot(hit);
+                        int const at = count + bits_below(mask, lane);
+                        if (hit && at < nbr_capacity)
+                            out[at] = j;
+                        count += bit_count(mask);
                     }
                 }
+        if (lane != 0)
+            return;
         if (count > nbr_capacity)
         {
             atomic_fetch_or(flags, int(NEIGHBOR_OVERFLOW));
             count = nbr_capacity;
         }
-        // insertion sort: lists are short, and a fixed order makes force sums deterministic
-        for (int a = 1; a < count; ++a)
-        {
-            int const v = out[a];
-            int b = a - 1;
-            while (b >= 0 && out[b] > v)
-            {
-                out[b + 1] = out[b];
-                --b;
-            }
-            out[b + 1] = v;
-        }
         nbr_count[i] = count;
         ref_pos[i] = xi;
         ref_axis[i] = ui;
+    }
+
+    SCPACK_HD void operator()(int i) const { (*this)(i, SerialTile{}); }
+};
+
+// The end of a rebuild, in two parts, since no kernel may both read and clear the flag:
+//   RebuildEpilogue, called by every index of the force kernel (the first kernel after the
+//     build, which only reads the flag): clear this index's share of the cell counters;
+//   FinishRebuild, one thread after the force kernel (with the FIRE decision): count the
+//     rebuild and clear the flag.
+struct RebuildEpilogue
+{
+    int const* flags;
+    int* cell_count;
+    int cells;
+    int n;
+
+    SCPACK_HD void operator()(int i) const
+    {
+        if (flags[0] & REBUILD_NEEDED)
+            for (int c = i; c < cells; c += n)
+                cell_count[c] = 0;
+    }
+};
+
+struct FinishRebuild
+{
+    int* flags; // flags[1]: rebuild counter, read by the host
+
+    SCPACK_HD void operator()(int) const
+    {
+        if (flags[0] & REBUILD_NEEDED)
+        {
+            flags[1] += 1;
+            flags[0] &= ~int(REBUILD_NEEDED);
+        }
+    }
+};
+
+// Two one-thread functors in sequence.
+template <class A, class B> struct AndThen
+{
+    A a;
+    B b;
+    SCPACK_HD void operator()(int i) const
+    {
+        a(i);
+        b(i);
     }
 };
 

@@ -7,6 +7,7 @@
 #include "scpack/core/atomic.hpp"
 #include "scpack/core/error.hpp"
 #include "scpack/core/views.hpp"
+#include "scpack/kernels/neighbor_kernels.hpp"
 #include "scpack/minimize/fire_state.hpp"
 
 namespace scpack::kernels
@@ -35,7 +36,7 @@ template <class Real, bool Damped, bool KickAfter> struct PairForces
     contact::ContactParams<Real> params;
     minimize::FireState<Real> const* fire; // dt for the fused kick
     Real inv_mass;
-    int* flags; // thread 0 counts the rebuild and clears REBUILD_NEEDED: every build kernel has run
+    RebuildEpilogue upkeep; // every build kernel has run: reset the cells, count the rebuild
 
     using Partial = PairPartial<Real>;
 
@@ -81,11 +82,7 @@ template <class Real, bool Damped, bool KickAfter> struct PairForces
 
     SCPACK_HD void finish(int i, Partial const& t) const
     {
-        if (i == 0 && (flags[0] & REBUILD_NEEDED))
-        {
-            flags[1] += 1; // rebuild counter, read by the host
-            atomic_fetch_and(flags, ~int(REBUILD_NEEDED));
-        }
+        upkeep(i);
         p.force[i] = t.force;
         p.torque[i] = t.torque;
         p.energy[i] = t.energy;

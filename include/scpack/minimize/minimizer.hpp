@@ -3,14 +3,16 @@
 // pipeline on a backend, and applies the stopping rules (SPEC section 3).
 //
 // One step is a fixed sequence of backend launches with no host decision in it:
-//   Drift -> ClearCells -> BinRods -> BuildVerlet -> PairForces(+kick) -> reduce -> Decide
+//   Drift -> BinRods -> SortCells -> BuildVerlet -> PairForces(+kick) -> reduce, then Decide
 // (the three neighbour kernels return at once unless a rebuild is flagged on the device).
 // The host looks at the device state once per `check_interval` steps: that is when overflow
 // flags are handled (restore the batch's snapshot, grow, repeat) and convergence is judged.
 //
 // Backend requirements (see backends/scpack/backends/openmp.hpp for the reference):
 //   template <class T> using vector;  T* data(vector<T>&);  void resize(vector<T>&, size_t);
-//   for_each(n, f);  for_each_grouped(n, f) (see kernels/pair_forces.hpp);  transform_reduce_into(n, f, init, op, T* out);
+//   for_each(n, f);  for_each_grouped(n, f) (see kernels/pair_forces.hpp);
+//   for_each_tiled(n, lanes_hint, f) (core/tile.hpp);  transform_reduce_into(n, f, init, op, T* out);
+//   transform_reduce_then(n, f, init, op, T* out, then) (the reduction, then then(0));
 //   upload(std::vector<T> const&, vector<T>&);  download(vector<T> const&, std::vector<T>&);
 //   read(T const*) -> T;  write(T*, T);  copy(vector<T> const&, vector<T>&);
 //   run_steps(count, key, step);  name(), device()
@@ -497,7 +499,12 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
             nbr_cap_ = std::max(nbr_cap_, 1);
         }
         be_.resize(cell_count_, std::size_t(cells));
+        be_.for_each(std::size_t(cells), kernels::ClearCells{be_.data(cell_count_)});
         be_.resize(cell_slots_, std::size_t(cells) * std::size_t(cell_cap_));
+        // lanes per rod in the tiled build: about one round of ballots per stencil cell
+        build_lanes_ = 1;
+        while (build_lanes_ < 32 && build_lanes_ < per_cell)
+            build_lanes_ *= 2;
         be_.resize(nbr_count_, n_);
         be_.resize(nbr_list_, n_ * std::size_t(nbr_cap_));
     }
@@ -527,10 +534,11 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     void build_neighbors()
     {
         int* flags = be_.data(flags_);
-        be_.for_each(std::size_t(cells_), kernels::ClearCells{be_.data(cell_count_), flags});
         be_.for_each(n_, kernels::BinRods<Real>{be_.data(pos_), grid_, be_.data(cell_count_), be_.data(cell_slots_),
                                                 cell_cap_, flags});
-        be_.for_each(n_, kernels::BuildVerlet<Real>{be_.data(pos_), be_.data(axis_), be_.data(half_len_),
+        be_.for_each(std::size_t(cells_),
+                     kernels::SortCells{be_.data(cell_count_), be_.data(cell_slots_), cell_cap_, flags});
+        be_.for_each_tiled(n_, build_lanes_, kernels::BuildVerlet<Real>{be_.data(pos_), be_.data(axis_), be_.data(half_len_),
                                                     be_.data(diam_), grid_, be_.data(cell_count_),
                                                     be_.data(cell_slots_), cell_cap_, be_.data(nbr_count_),
                                                     be_.data(nbr_list_), nbr_cap_, prm_.skin, be_.data(ref_pos_),
@@ -541,7 +549,9 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     {
         be_.for_each_grouped(n_, kernels::PairForces<Real, Damped, Kick>{view(), nbr_view(), box_, prm_.contact,
                                                                   be_.data(fire_), Real(1) / prm_.mass,
-                                                                  be_.data(flags_)});
+                                                                  kernels::RebuildEpilogue{be_.data(flags_),
+                                                                                           be_.data(cell_count_),
+                                                                                           cells_, int(n_)}});
     }
 
     void reduce_sums()
@@ -562,6 +572,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
                 pair_forces<true, false>();
             else
                 pair_forces<false, false>();
+            be_.for_each(1, kernels::FinishRebuild{be_.data(flags_)});
             if (!handle_overflow())
                 break;
         }
@@ -593,8 +604,13 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         }
         else
             pair_forces<false, true>();
-        reduce_sums();
-        be_.for_each(1, typename Policy::Decide{be_.data(fire_), be_.data(sums_), prm_.policy});
+        // the step's reductions, then the policy's decision on the device (one kernel on CUDA)
+        using Decide = typename Policy::Decide;
+        be_.transform_reduce_then(n_, kernels::StepSumsOf<Real>{view(), prm_.mass, be_.data(fire_)},
+                                  StepSums<Real>{}, CombineStepSums<Real>{}, be_.data(sums_),
+                                  kernels::AndThen<Decide, kernels::FinishRebuild>{
+                                      Decide{be_.data(fire_), be_.data(sums_), prm_.policy},
+                                      kernels::FinishRebuild{flags}});
     }
 
     // `count` steps; on a buffer overflow the batch is repeated from its snapshot.
@@ -659,7 +675,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     Real h_max_ = 0, d_max_ = 0, d_min_ = 1;
     double lever_ = 1;
     neighbor::CellGrid<Real> grid_{};
-    int cells_ = 0, cell_cap_ = 0, nbr_cap_ = 0;
+    int cells_ = 0, cell_cap_ = 0, nbr_cap_ = 0, build_lanes_ = 1;
     std::uint64_t generation_ = 0;
     ResumeState<Real> resume_{};
 
