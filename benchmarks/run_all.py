@@ -81,7 +81,7 @@ def main():
             f.write(json.dumps(r) + "\n")
         return r
 
-    steps_keys = ["backend", "threads", "n", "alpha", "phi", "lanes", "fuse", "skin", "steps_per_s", "us_per_step",
+    steps_keys = ["backend", "threads", "n", "alpha", "phi", "group", "lanes", "fuse", "skin", "steps_per_s", "us_per_step",
                   "pair_evals_per_s", "list_entries", "rebuilds_timed", "device_gb", "e_per_n"]
     conv_keys = ["backend", "threads", "n", "alpha", "phi", "status", "steps", "seconds",
                  "steps_per_s", "e_per_n", "residual_force", "residual_torque", "z", "dz", "p"]
@@ -121,6 +121,9 @@ def main():
             warm, timed = (2000, 20000) if n <= 6144 else (300, 300)
             go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed, 0, 8, "lanes=1"])
             go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed, 0, 8, "skin=0.8"])
+        # threads per rod in the force kernel (default 8)
+        for g in (4, 16, 32):
+            go(cuda, ["steps", 6144, 10, NEAR_JAMMING[10], 2000, 20000, 0, g])
         # the reduction and FIRE decision as CUB's kernels plus a one-thread kernel (unfused)
         go(cuda, ["steps", 6144, 10, NEAR_JAMMING[10], 2000, 20000, 0, 8, "fuse=0"])
         # late in the relaxation (rebuilds rare): the force pass and the step floor
