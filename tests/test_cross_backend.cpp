@@ -5,30 +5,19 @@
 
 #include <cmath>
 
+#include "harness/scenes.hpp"
 #include "harness/test_backend.hpp"
 #include "scpack/backends/openmp.hpp"
 #include "scpack/scpack.hpp"
 
 using namespace scpack;
-
-namespace
-{
-Packing<double> scene(double alpha, double phi, int n, std::uint64_t seed)
-{
-    init::RandomPackingSpec s;
-    s.n = n;
-    s.alpha = alpha;
-    s.phi = phi;
-    s.seed = seed;
-    return init::random_packing(s);
-}
-} // namespace
+using test_harness::random_scene;
 
 TEST_CASE("forces, torques and energy agree with the OpenMP backend to round-off", "[cross-backend]")
 {
     for (double alpha : {4.0, 10.0})
     {
-        auto const p = alpha == 4.0 ? scene(4, 0.6, 512, 11) : scene(10, 0.4, 1024, 12);
+        auto const p = alpha == 4.0 ? random_scene(512, 4, 0.6, 11) : random_scene(1024, 10, 0.4, 12);
         minimize::MinimizeParams<double> prm;
         minimize::Minimizer<backends::OpenMP> a(backends::OpenMP(), p, prm);
         minimize::Minimizer<TestBackend> b(make_test_backend(), p, prm);
@@ -67,7 +56,7 @@ TEST_CASE("minimised packings agree in status, z, f and p", "[cross-backend]")
     // The backends reduce in different orders, so trajectories part after many steps and the
     // packings are different minima of the same start: the tolerances are those of
     // packing-to-packing variation at this size (N = 512), not round-off.
-    auto const p = scene(4, 0.65, 512, 1);
+    auto const p = random_scene(512, 4, 0.65, 1);
     minimize::MinimizeParams<double> prm;
     minimize::Minimizer<backends::OpenMP> a(backends::OpenMP(), p, prm);
     minimize::Minimizer<TestBackend> b(make_test_backend(), p, prm);

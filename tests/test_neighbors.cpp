@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "harness/scenes.hpp"
 #include "harness/test_backend.hpp"
 #include "scpack/scpack.hpp"
 
@@ -17,27 +18,7 @@ using namespace scpack;
 
 namespace
 {
-// Nearest image over (-1..1)^3 lattice shifts of H = L [[1, g, 0], [0, 1, 0], [0, 0, 1]] of
-// the separation of two wrapped centres (both in the primary cell: the nearest image of their
-// difference is one of these shifts for |gamma| <= 0.5).
-Vec3<double> brute_image(double L, double g, Vec3<double> dr)
-{
-    Vec3<double> best = dr;
-    double bn = 1e300;
-    for (int a = -2; a <= 2; ++a)
-        for (int b = -1; b <= 1; ++b)
-            for (int c = -1; c <= 1; ++c)
-            {
-                Vec3<double> const r = dr - Vec3<double>{L * (a + g * b), L * b, L * c};
-                double const n2 = norm2(r);
-                if (n2 < bn)
-                {
-                    bn = n2;
-                    best = r;
-                }
-            }
-    return best;
-}
+using test_harness::brute_image;
 
 struct AllPairs
 {

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "harness/test_backend.hpp"
+#include "harness/scenes.hpp"
 #include "scpack/scpack.hpp"
 
 using namespace scpack;
@@ -29,24 +30,7 @@ using geometry::NearParallelRule;
 
 namespace
 {
-Vec3<double> brute_image(double L, double g, Vec3<double> dr)
-{
-    Vec3<double> best = dr;
-    double bn = 1e300;
-    for (int a = -2; a <= 2; ++a)
-        for (int b = -1; b <= 1; ++b)
-            for (int c = -1; c <= 1; ++c)
-            {
-                Vec3<double> const r = dr - Vec3<double>{L * (a + g * b), L * b, L * c};
-                double const n2 = norm2(r);
-                if (n2 < bn)
-                {
-                    bn = n2;
-                    best = r;
-                }
-            }
-    return best;
-}
+using test_harness::brute_image;
 
 struct Reference
 {

@@ -5,21 +5,14 @@
 
 #include "harness/test_backend.hpp"
 #include "scpack/minimize/plain_dynamics.hpp"
+#include "harness/scenes.hpp"
 #include "scpack/scpack.hpp"
 
 using namespace scpack;
 
 namespace
 {
-Packing<double> scene(int n, double alpha, double phi, std::uint64_t seed)
-{
-    init::RandomPackingSpec s;
-    s.n = n;
-    s.alpha = alpha;
-    s.phi = phi;
-    s.seed = seed;
-    return init::random_packing(s);
-}
+using test_harness::random_scene;
 
 bool all_finite(std::vector<Vec3<double>> const& v)
 {
@@ -48,7 +41,7 @@ TEST_CASE("near-parallel contacts: the exact distance stalls, the paper's blend 
     // alpha = 4 packing. With the exact distance side contacts are pulled to exactly
     // parallel, where the distance has a kink: FIRE keeps resetting and does not converge
     // within the budget. With the interpolated near-parallel location it converges.
-    auto const p = scene(512, 4, 0.65, 1);
+    auto const p = random_scene(512, 4, 0.65, 1);
     minimize::MinimizeParams<double> prm;
     prm.max_steps = 40000;
     prm.contact.near_parallel.rule = geometry::NearParallelRule::exact;
@@ -73,7 +66,7 @@ TEST_CASE("a time step far too large is reported as diverged", "[stability]")
     prm.dt = 1.0;
     prm.policy.dt_max = 10.0;
     prm.max_steps = 20000;
-    minimize::Minimizer<TestBackend> m(make_test_backend(), scene(256, 2, 0.7, 2), prm);
+    minimize::Minimizer<TestBackend> m(make_test_backend(), random_scene(256, 2, 0.7, 2), prm);
     auto const r = m.minimize();
     INFO(r.message);
     REQUIRE(r.status == minimize::Status::diverged);
@@ -84,7 +77,7 @@ TEST_CASE("a random start far above jamming ends with a clear status and finite 
 {
     minimize::MinimizeParams<double> prm;
     prm.max_steps = 20000;
-    minimize::Minimizer<TestBackend> m(make_test_backend(), scene(256, 2, 0.95, 3), prm);
+    minimize::Minimizer<TestBackend> m(make_test_backend(), random_scene(256, 2, 0.95, 3), prm);
     auto const r = m.minimize();
     INFO(r.message);
     REQUIRE((r.status == minimize::Status::converged || r.status == minimize::Status::not_converged ||

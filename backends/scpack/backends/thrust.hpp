@@ -23,6 +23,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -116,6 +117,21 @@ __global__ void reduce_then_kernel(long long n, long long chunk, F f, T init, Op
         *out = total;
         *ticket = 0;
         then(0);
+    }
+}
+
+// Call launch(std::integral_constant<int, G>) for the power of two G = g in 1..32 (8 if g is
+// none of them): one place that turns a run-time width into a kernel template argument.
+template <class Launch> void with_width(int g, Launch&& launch)
+{
+    switch (g)
+    {
+    case 1: launch(std::integral_constant<int, 1>{}); break;
+    case 2: launch(std::integral_constant<int, 2>{}); break;
+    case 4: launch(std::integral_constant<int, 4>{}); break;
+    case 16: launch(std::integral_constant<int, 16>{}); break;
+    case 32: launch(std::integral_constant<int, 32>{}); break;
+    default: launch(std::integral_constant<int, 8>{}); break;
     }
 }
 
@@ -284,15 +300,9 @@ class Thrust
         long long const threads = static_cast<long long>(n) * g;
         int const block = 256;
         unsigned const blocks = unsigned((threads + block - 1) / block);
-        switch (g)
-        {
-        case 1: detail::grouped_kernel<1><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
-        case 2: detail::grouped_kernel<2><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
-        case 4: detail::grouped_kernel<4><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
-        case 16: detail::grouped_kernel<16><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
-        case 32: detail::grouped_kernel<32><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
-        default: detail::grouped_kernel<8><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
-        }
+        detail::with_width(g, [&](auto width) {
+            detail::grouped_kernel<decltype(width)::value><<<blocks, block, 0, res_->stream>>>((long long)n, f);
+        });
         cuda_check(cudaGetLastError(), "grouped kernel launch");
 #else
         for_each(n, f);
@@ -319,13 +329,9 @@ class Thrust
         long long const threads = static_cast<long long>(n) * g;
         int const block = 256;
         unsigned const blocks = unsigned((threads + block - 1) / block);
-        switch (g)
-        {
-        case 4: detail::tiled_kernel<4><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
-        case 8: detail::tiled_kernel<8><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
-        case 16: detail::tiled_kernel<16><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
-        default: detail::tiled_kernel<32><<<blocks, block, 0, res_->stream>>>((long long)n, f); break;
-        }
+        detail::with_width(g, [&](auto width) {
+            detail::tiled_kernel<decltype(width)::value><<<blocks, block, 0, res_->stream>>>((long long)n, f);
+        });
         cuda_check(cudaGetLastError(), "tiled kernel launch");
 #else
         (void)lanes_hint;
