@@ -2,9 +2,13 @@
 # One device call: configure and build everything with CUDA (sm_90), run the whole test suite
 # (CPU backends and the CUDA one), then the requested benchmark suite. Output under $OUT.
 #   bash benchmarks/gpu_session.sh [tests] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
-#   suites: see benchmarks/run_all.py. REBUILD=0 reuses an existing build-gpu.
+#   suites: see benchmarks/run_all.py. REBUILD=0 reuses an existing build-gpu; DEADLINE=S
+#   gives a study without a budget the time left of S seconds from the start.
 set -uo pipefail
 OUT=${OUT:-/tmp/out}; mkdir -p "$OUT"
+T0=$(date +%s)
+# DEADLINE=seconds: a study without an explicit budget stops starting runs 30 s before it
+left() { echo $(( ${DEADLINE:-0} > 0 ? DEADLINE - ($(date +%s) - T0) - 30 : 0 )); }
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$OUT/gpu.txt"
 if [ ! -x build-gpu/benchmarks/bench_fire_cuda ] || [ "${REBUILD:-1}" = 1 ]; then
   cmake -S . -B build-gpu -DCMAKE_BUILD_TYPE=Release -DSCPACK_ENABLE_TESTS=ON -DSCPACK_ENABLE_BENCHMARKS=ON \
@@ -13,13 +17,13 @@ if [ ! -x build-gpu/benchmarks/bench_fire_cuda ] || [ "${REBUILD:-1}" = 1 ]; the
 fi
 for s in "$@"; do
   case $s in
-    tests) (cd build-gpu && OMP_NUM_THREADS=16 ctest --output-on-failure -j4 > "$OUT/ctest.log" 2>&1; tail -25 "$OUT/ctest.log");;
+    tests) echo "build done at $(( $(date +%s) - T0 )) s"; (cd build-gpu && OMP_NUM_THREADS=16 ctest --output-on-failure -j4 > "$OUT/ctest.log" 2>&1; tail -25 "$OUT/ctest.log");;
     study) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --quick --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study-full) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study=*) # study=ALPHAS[:BUDGET_S]: the full study on those alphas, seeds 1 and 2
-      spec=${s#study=}; al=${spec%%:*}; bud=${spec#*:}; [ "$bud" = "$spec" ] && bud=0
+      spec=${s#study=}; al=${spec%%:*}; bud=${spec#*:}; [ "$bud" = "$spec" ] && bud=$(left); [ "$bud" -le 0 ] && bud=1
       python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --alphas "$al" --seeds 1,2 \
-        --budget "$bud" --timeout 120 --out "$OUT/study.jsonl" 2>&1 | tail -3 | cut -c1-300;;
+        --budget "$bud" --timeout 120 --max-steps 200000 --out "$OUT/study.jsonl" 2>&1 | tail -3 | cut -c1-300;;
     *) python3 benchmarks/run_all.py --build build-gpu --suite "$s" --threads 16 --out "$OUT/bench_$s.jsonl" 2>&1 | tail -40;;
   esac
 done

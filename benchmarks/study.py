@@ -54,16 +54,17 @@ def scenes(quick, alphas=None):
 
 
 def run(a):
-    """Reference and default on every seed (they give the seed-to-seed spread, the noise floor
-    of every "error"), the other variants on the first seed; variant-major order, so a --budget
-    cut loses the least important variants on every scene rather than whole scenes."""
+    """The reference on the first seed, the default on every seed (the seed-to-seed spread of
+    the default is the noise floor of every "error"), the other variants on the first seed;
+    variant-major order, so a --budget cut loses the least important variants on every scene
+    rather than whole scenes."""
     import time
     t_start = time.time()
     names = QUICK if a.quick else PRIORITY
     seeds = [int(x) for x in a.seeds.split(",")]
     alphas = [float(x) for x in a.alphas.split(",")] if a.alphas else None
     sc = scenes(a.quick, alphas)
-    jobs = [("reference", x, sd) for sd in seeds for x in sc]
+    jobs = [("reference", x, seeds[0]) for x in sc]
     jobs += [("default", x, sd) for sd in seeds for x in sc]
     jobs += [(name, x, seeds[0]) for name in names if name != "default" for x in sc]
     for name, (alpha, n, phi), seed in jobs:
@@ -98,14 +99,14 @@ def chart(a):
     lines = ["| scene | seed | variant | status | steps | time (s) | err E/N | err p | err z | err f | res F | res tau |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     pts, spread = {}, {}
-    refs = {}
+    defaults = {}
     for (scene, seed), vs in by.items():
-        ref = vs.get("reference")
-        if ref and "error" not in ref:
-            refs.setdefault(scene, []).append(ref)
-    for scene, rs in refs.items():
-        # seed-to-seed spread of the tightly minimised references: the scale below which a
-        # variant's "error" is packing-to-packing variation, not the method's
+        d = vs.get("default")
+        if d and "error" not in d and d.get("status") == "converged":
+            defaults.setdefault(scene, []).append(d)
+    for scene, rs in defaults.items():
+        # seed-to-seed spread of the default method: the scale below which a variant's "error"
+        # is packing-to-packing variation (another minimum), not the method's
         if len(rs) > 1:
             spread[scene] = max(max(abs(x["e_per_n"] - y["e_per_n"]) / max(y["e_per_n"], 1e-300),
                                     abs(x["p"] - y["p"]) / max(y["p"], 1e-300)) for x in rs for y in rs if x is not y)
@@ -128,7 +129,7 @@ def chart(a):
                 scene, seed, name, r["status"], r["steps"], r["seconds"], eE, ep, ez, ef,
                 r["residual_force"], r["residual_torque"]))
     if spread:
-        lines += ["", "| scene | seed-to-seed spread of the reference (max rel. diff of E/N, p) |", "|---|---|"]
+        lines += ["", "| scene | seed-to-seed spread of the default (max rel. diff of E/N, p) |", "|---|---|"]
         lines += ["| %s | %.2e |" % (k, v) for k, v in sorted(spread.items())]
     open(a.md, "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
