@@ -74,7 +74,8 @@ def run(a):
         else:
             opts = dict(REFERENCE if name == "reference" else VARIANTS[name])
             opts["seed"] = str(seed)
-            cmd = [a.bench, "converge", str(n), str(alpha), str(phi), str(a.max_steps)]
+            cap = a.max_steps * (2 if name == "reference" else 1)  # the tight reference needs more
+            cmd = [a.bench, "converge", str(n), str(alpha), str(phi), str(cap)]
             if a.threads:
                 cmd.append(str(a.threads))
             cmd += ["%s=%s" % kv for kv in opts.items()]
