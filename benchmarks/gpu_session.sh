@@ -3,7 +3,8 @@
 # (CPU backends and the CUDA one), then the requested benchmark suite. Output under $OUT.
 #   bash benchmarks/gpu_session.sh [tests] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
 #   suites: see benchmarks/run_all.py. REBUILD=0 reuses an existing build-gpu; DEADLINE=S
-#   gives a study without a budget the time left of S seconds from the start.
+#   gives a study without a budget the time left of S seconds from the start; SKIP="a.jsonl ..."
+#   continues a study, skipping the runs those files hold.
 set -uo pipefail
 OUT=${OUT:-/tmp/out}; mkdir -p "$OUT"
 T0=$(date +%s)
@@ -23,7 +24,7 @@ for s in "$@"; do
     study=*) # study=ALPHAS[:BUDGET_S]: the full study on those alphas, seeds 1 and 2
       spec=${s#study=}; al=${spec%%:*}; bud=${spec#*:}; [ "$bud" = "$spec" ] && bud=$(left); [ "$bud" -le 0 ] && bud=1
       python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --alphas "$al" --seeds 1,2 \
-        --budget "$bud" --timeout 120 --max-steps 200000 --out "$OUT/study.jsonl" 2>&1 | tail -3 | cut -c1-300;;
+        --budget "$bud" --timeout 120 --max-steps 200000 $(for f in ${SKIP:-}; do echo --skip "$f"; done) --out "$OUT/study.jsonl" 2>&1 | tail -3 | cut -c1-300;;
     *) python3 benchmarks/run_all.py --build build-gpu --suite "$s" --threads 16 --out "$OUT/bench_$s.jsonl" 2>&1 | tail -40;;
   esac
 done

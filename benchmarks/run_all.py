@@ -134,7 +134,7 @@ def main():
         for alpha in (10, 20, 40):
             phi = NEAR_JAMMING[alpha]
             for n in (3072, 6144, 100000):
-                if fits(n, alpha, phi):
+                if fits(n, alpha, phi) and (n <= 6144 or alpha == 10):
                     go(omp, ["steps", n, alpha, phi, 300 if n <= 6144 else 30, 300 if n <= 6144 else 30,
                              a.threads])
         print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))

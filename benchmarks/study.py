@@ -67,8 +67,17 @@ def run(a):
     jobs = [("reference", x, seeds[0]) for x in sc]
     jobs += [("default", x, sd) for sd in seeds for x in sc]
     jobs += [(name, x, seeds[0]) for name in names if name != "default" for x in sc]
+    done = set()
+    for path in a.skip:
+        for l in open(path):
+            if l.strip():
+                r = json.loads(l)
+                if "skipped" not in r.get("error", ""):
+                    done.add((r["variant"], r["scene"], r.get("seed", 1)))
     for name, (alpha, n, phi), seed in jobs:
         scene = "alpha=%g phi=%g N=%d" % (alpha, phi, n)
+        if (name, scene, seed) in done:
+            continue
         if a.budget and time.time() - t_start > a.budget:
             d = {"error": "skipped: --budget %ds spent" % a.budget}
         else:
@@ -188,6 +197,7 @@ def main():
     r.add_argument("--seeds", default="1", help="comma-separated seeds (reference and default on each)")
     r.add_argument("--alphas", default="", help="comma-separated subset of alpha = 10, 20, 40")
     r.add_argument("--budget", type=int, default=0, help="stop starting runs after this many seconds")
+    r.add_argument("--skip", action="append", default=[], help="jsonl of runs already done (repeatable)")
     c = sub.add_parser("chart")
     c.add_argument("--in", dest="inp", required=True)
     c.add_argument("--png", default="benchmarks/study.png")
