@@ -25,6 +25,6 @@ for s in "$@"; do
       spec=${s#study=}; al=${spec%%:*}; bud=${spec#*:}; [ "$bud" = "$spec" ] && bud=$(left); [ "$bud" -le 0 ] && bud=1
       python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --alphas "$al" --seeds 1,2 \
         --budget "$bud" --timeout 120 --max-steps 200000 $(for f in ${SKIP:-}; do echo --skip "$f"; done) --out "$OUT/study.jsonl" 2>&1 | tail -3 | cut -c1-300;;
-    *) python3 benchmarks/run_all.py --build build-gpu --suite "$s" --threads 16 --out "$OUT/bench_$s.jsonl" 2>&1 | tail -40;;
+    *) python3 benchmarks/run_all.py --build build-gpu --suite "$s" --threads 16 --timeout 120 --out "$OUT/bench_$s.jsonl" 2>&1 | tail -40;;
   esac
 done
