@@ -35,8 +35,8 @@ TEST_CASE("forces, torques and energy agree with the OpenMP backend to round-off
         }
         INFO("alpha " << alpha << ": max |dF| " << df << " of " << fscale << ", max |dtau| " << dt << " of " << tscale);
         REQUIRE(fscale > 0);
-        REQUIRE(df <= 1e-12 * fscale);
-        REQUIRE(dt <= 1e-12 * tscale);
+        REQUIRE(df <= kCrossBackendRoundoff * fscale);
+        REQUIRE(dt <= kCrossBackendRoundoff * tscale);
         double const ea = a.fire_state().energy, eb = b.fire_state().energy;
         REQUIRE(eb == Approx(ea).epsilon(1e-12));
         // and the contact lists: same pairs, same overlaps
