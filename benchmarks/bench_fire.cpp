@@ -108,7 +108,7 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
                     "\"list_entries\":%lld,\"contacts\":%zu,\"rebuilds\":%lld,\"rebuilds_timed\":%lld,"
                     "\"e_per_n\":%.6e,\"max_force\":%.3e,\"device_gb\":%.3f}\n",
                     Backend::name().c_str(), be.device().c_str(), be.threads(), group, prec, spec.n, spec.alpha,
-                    spec.phi, double(m.box().edge), m.grid().n[0], timed, int(o.num("lanes", 0)), int(o.num("fuse", 1)), double(prm.skin), secs, double(timed) / secs,
+                    spec.phi, double(m.box().edge), m.grid().n[0], timed, int(o.num("lanes", 0)), int(o.num("fuse", 1)), double(m.params().skin), secs, double(timed) / secs,
                     secs / double(timed) * 1e6, 0.5 * double(entries + entries1) * double(timed) / secs, entries,
                     c.size(), m.rebuilds(), m.rebuilds() - rebuilds0, double(fs1.energy) / spec.n, std::sqrt(double(fs1.max_force2)), mem);
     }
@@ -130,7 +130,7 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
                     "\"resets\":%lld}\n",
                     Backend::name().c_str(), be.device().c_str(), be.threads(), prec, Policy::name, rule.c_str(),
                     double(prm.contact.near_parallel.threshold), double(prm.dt), double(prm.policy.dt_max),
-                    double(prm.energy_rel_tol), double(prm.residual_tol), double(prm.skin), spec.n, spec.alpha,
+                    double(prm.energy_rel_tol), double(prm.residual_tol), double(m.params().skin), spec.n, spec.alpha,
                     spec.phi, (unsigned long long)spec.seed, minimize::to_string(r.status), r.steps,
                     r.wall_seconds, total, r.steps_per_second, o_model.energy_per_particle,
                     o_exact.energy_per_particle, r.residual_force, r.residual_torque, o_model.z, o_model.z_e,

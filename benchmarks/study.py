@@ -134,7 +134,8 @@ def chart(a):
             err = max(eE, ep)
             ok = r["status"] == "converged"
             label = name if seed == 1 else "%s (seed %d)" % (name, seed)
-            pts.setdefault(scene, []).append((label, r["seconds"], err, ok))
+            if ref["status"] == "converged":  # an unjammed reference (E = 0) has no relative error
+                pts.setdefault(scene, []).append((label, r["seconds"], err, ok))
             lines.append("| %s | %d | %s | %s | %d | %.3g | %.2e | %.2e | %.3f | %.3f | %.1e | %.1e |" % (
                 scene, seed, name, r["status"], r["steps"], r["seconds"], eE, ep, ez, ef,
                 r["residual_force"], r["residual_torque"]))
@@ -147,6 +148,7 @@ def chart(a):
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+        import matplotlib.ticker
     except ImportError:
         print("matplotlib missing: table only", file=sys.stderr)
         return
@@ -173,6 +175,7 @@ def chart(a):
             ax.axhline(max(spread[scene], 1e-12), color="0.5", ls="--", lw=0.8)
         ax.set_xscale("log")
         ax.set_yscale("log")
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.set_title(scene, fontsize=9)
         ax.set_xlabel("time to converge (s)")
         ax.set_ylabel("max rel. error of E/N, p vs reference")
@@ -181,7 +184,7 @@ def chart(a):
     fig.suptitle("speed vs accuracy (o converged, x not; red: default; green: Pareto front; "
                  "dashed: seed-to-seed spread)", fontsize=10)
     fig.tight_layout()
-    fig.savefig(a.png, dpi=90)
+    fig.savefig(a.png, dpi=72)
 
 
 def main():

@@ -54,8 +54,10 @@ TEST_CASE("forces, torques and energy agree with the OpenMP backend to round-off
 TEST_CASE("minimised packings agree in status, z, f and p", "[cross-backend]")
 {
     // The backends reduce in different orders, so trajectories part after many steps and the
-    // packings are different minima of the same start: the tolerances are those of
-    // packing-to-packing variation at this size (N = 512), not round-off.
+    // packings are different minima of the same start. The bounds are 4 standard deviations of
+    // the difference of two such minima, from the spread over 8 seeds of this scene on the
+    // OpenMP backend (bench_fire_omp converge 512 4 0.65 ... seed=1..8, automatic skin 0.8):
+    // sd(p)/p = 0.069, sd(z) = 0.10, sd(f) = 0.0043; a difference has sqrt(2) times that.
     auto const p = random_scene(512, 4, 0.65, 1);
     minimize::MinimizeParams<double> prm;
     minimize::Minimizer<backends::OpenMP> a(backends::OpenMP(), p, prm);
@@ -66,7 +68,7 @@ TEST_CASE("minimised packings agree in status, z, f and p", "[cross-backend]")
     auto const oa = observables::compute_observables(a.packing(), a.contacts(), 1.0);
     auto const ob = observables::compute_observables(b.packing(), b.contacts(), 1.0);
     INFO("z " << oa.z << " / " << ob.z << ", f " << oa.f << " / " << ob.f << ", p " << oa.p << " / " << ob.p);
-    REQUIRE(std::abs(oa.z - ob.z) < 0.3);
-    REQUIRE(std::abs(oa.f - ob.f) < 0.05);
-    REQUIRE(ob.p == Approx(oa.p).epsilon(0.2));
+    REQUIRE(std::abs(oa.z - ob.z) < 4 * 1.414 * 0.10);
+    REQUIRE(std::abs(oa.f - ob.f) < 4 * 1.414 * 0.0043);
+    REQUIRE(std::abs(ob.p - oa.p) < 4 * 1.414 * 0.069 * 0.5 * (oa.p + ob.p));
 }

@@ -116,6 +116,7 @@ void run_scene(init::RandomPackingSpec const& spec, long long steps)
 {
     Packing<double> const p0 = init::random_packing(spec);
     minimize::MinimizeParams<double> prm;
+    prm.skin = 0.3; // fixed: the step counts below are calibrated so that rods move more than it
     minimize::Minimizer<TestBackend> m(make_test_backend(), p0, prm);
     REQUIRE(m.pair_reach() < m.box().max_min_image_reach());
     compare_with_all_pairs(m, "after construction");
@@ -151,4 +152,35 @@ TEST_CASE("neighbour list finds every contact: long rods alpha = 20", "[neighbor
     s.phi = 0.09; // edge ~ 44.9 ~ 2 rod lengths: 0.48 of it above l + d + skin = 21.3 at gamma 0.27
     s.seed = 4;
     run_scene(s, 30); // unjammed: most contacts are gone after ~ 100 steps
+}
+
+TEST_CASE("automatic skin: 0.8 where the minimum image allows it, else 0.3; a given skin is kept",
+          "[neighbors]")
+{
+    init::RandomPackingSpec s;
+    s.n = 500;
+    s.alpha = 4;
+    s.seed = 5;
+    s.phi = 0.3; // edge ~ 22: half of it far above l_max + d_max + 0.8 = 7.8
+    minimize::MinimizeParams<double> prm; // skin 0: automatic
+    {
+        minimize::Minimizer<TestBackend> m(make_test_backend(), init::random_packing(s), prm);
+        REQUIRE(m.params().skin == 0.8);
+        REQUIRE(m.pair_reach() < m.box().max_min_image_reach());
+    }
+    s.n = 200;
+    {
+        // a box between the two limits: l_max + d_max + 0.3 < edge / 2 < l_max + d_max + 0.8
+        Packing<double> p = init::random_packing(s);
+        double const base = 1.4 * 4 + 1.4;
+        p.box.edge = 2 * (base + 0.55);
+        for (auto& r : p.pos)
+            r = p.box.wrap(r);
+        minimize::Minimizer<TestBackend> m(make_test_backend(), p, prm);
+        REQUIRE(m.params().skin == 0.3);
+        minimize::MinimizeParams<double> given = prm;
+        given.skin = 0.5;
+        minimize::Minimizer<TestBackend> g(make_test_backend(), p, given);
+        REQUIRE(g.params().skin == 0.5);
+    }
 }

@@ -133,7 +133,7 @@ std::vector<Key> const& keys()
         // --- run -----------------------------------------------------------------------------
         REAL("run", "dt", 0.02, "initial time step, units of sqrt(m/k_n) (> 0)", params.dt),
         REAL("run", "mass", 1.0, "mass of every rod (> 0)", params.mass),
-        REAL("run", "skin", 0.3, "Verlet-list skin, units of length (> 0; 0.8 is faster for alpha >= 10 in large boxes)", params.skin),
+        REAL("run", "skin", 0.0, "Verlet-list skin, units of length (>= 0; 0 = automatic: 0.8 where the box allows it, else 0.3)", params.skin),
         INT("run", "max_steps", 2000000, "step cap; reaching it ends as not_converged (>= 1)", params.max_steps),
         INT("run", "check_interval", 500, "steps between host checks = the stopping-rule window (>= 1)",
             params.check_interval),
@@ -314,7 +314,7 @@ void validate_settings(Settings const& s)
     if (!(p.dt > 0)) fail("run.dt", p.dt, "must be > 0");
     if (!(f.dt_max >= p.dt)) fail("fire.dt_max", f.dt_max, "must be >= run.dt = " + show(p.dt));
     if (!(p.mass > 0)) fail("run.mass", p.mass, "must be > 0");
-    if (!(p.skin > 0)) fail("run.skin", p.skin, "must be > 0");
+    if (!(p.skin >= 0)) fail("run.skin", p.skin, "must be >= 0 (0: automatic)");
     if (p.max_steps < 1) fail("run.max_steps", p.max_steps, "must be >= 1");
     if (p.check_interval < 1) fail("run.check_interval", p.check_interval, "must be >= 1");
     if (!(p.energy_rel_tol > 0)) fail("run.energy_rel_tol", p.energy_rel_tol, "must be > 0");
@@ -356,7 +356,8 @@ void validate_settings(Settings const& s)
     if (n_large < sc.n) d_max = std::max(d_max, sc.d_small);
     if (n_large > 0) d_max = std::max(d_max, sc.d_large);
     double const l_max = sc.alpha * d_max;
-    double const reach = l_max + d_max + p.skin;
+    double const skin = p.skin > 0 ? double(p.skin) : scpack::minimize::kSmallSkin; // automatic: at least 0.3
+    double const reach = l_max + d_max + skin;
     if (!(0.5 * edge > reach))
     {
         std::ostringstream os;

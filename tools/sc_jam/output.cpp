@@ -261,6 +261,7 @@ void write_packing(std::string const& path, Outcome const& o, Settings const& s,
             h5::write_scalar(g, "dt", r.dt);
             h5::write_scalar<long long>(g, "resets", r.resets);
             h5::write_scalar<long long>(g, "rebuilds", r.rebuilds);
+            h5::write_scalar(g, "skin", o.skin);
             h5::write_scalar(g, "wall_seconds", o.wall_seconds_total);
             h5::write_scalar(g, "wall_seconds_last_session", r.wall_seconds);
             h5::write_scalar(g, "steps_per_second", r.steps_per_second);

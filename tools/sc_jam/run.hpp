@@ -59,6 +59,7 @@ template <class Backend> Outcome run_jam(Backend backend, Settings const& s, Hoo
 
     out.result = m.minimize(hooks.progress, on_check);
     out.packing = m.packing();
+    out.skin = m.params().skin; // the skin used (run.skin = 0 picks it per box)
     out.axis.resize(out.packing.size());
     for (std::size_t i = 0; i < out.packing.size(); ++i)
         out.axis[i] = scpack::body_axis(scpack::normalized(out.packing.quat[i]));

@@ -60,6 +60,7 @@ struct Outcome
     long long checkpoints_written = 0;
     std::string backend_name, device;
     int threads = 0;
+    double skin = 0; // Verlet skin used
 };
 
 } // namespace scjam

@@ -45,13 +45,20 @@
 namespace scpack::minimize
 {
 
+// The automatic skin (MinimizeParams::skin = 0). 0.8 takes 1.4-2x fewer seconds per step than
+// 0.3 at alpha >= 20 and at N = 1e6 on the GPU (fewer rebuilds; benchmarks/RESULTS.md sections
+// 1, 3), but the minimum-image rule counts the skin, so small boxes keep 0.3.
+inline constexpr double kAutoSkin = 0.8;
+inline constexpr double kSmallSkin = 0.3;
+
 template <class Real, class Policy = Fire<Real>> struct MinimizeParams
 {
     contact::ContactParams<Real> contact{};
     typename Policy::Params policy{};
     Real dt = Real(0.02);        // initial time step (units of sqrt(m / k_n))
     Real mass = Real(1);         // every rod (the paper's choice)
-    Real skin = Real(0.3);       // Verlet skin (units of length); 0.8 is faster for alpha >= 10 (RESULTS.md)
+    Real skin = Real(0);         // Verlet skin (units of length); 0 = automatic: kAutoSkin where
+                                 // the box allows it (minimum image), else kSmallSkin (RESULTS.md 3)
     long long max_steps = 2000000;
     int check_interval = 500;    // steps between host checks (and the stopping-rule window)
     Real energy_rel_tol = Real(1e-6); // paper: relative change of E over a window
@@ -93,7 +100,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     template <class T> using DVec = typename Backend::template vector<T>;
 
     Minimizer(Backend backend, Packing<Real> const& packing, Params params)
-        : be_(std::move(backend)), prm_(params)
+        : be_(std::move(backend)), prm_(params), auto_skin_(params.skin == Real(0))
     {
         validate_params();
         upload(packing);
@@ -376,7 +383,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         };
         if (!(prm_.dt > 0)) fail("dt", prm_.dt, "must be > 0");
         if (!(prm_.mass > 0)) fail("mass", prm_.mass, "must be > 0");
-        if (!(prm_.skin > 0)) fail("skin", prm_.skin, "must be > 0");
+        if (!(prm_.skin >= 0)) fail("skin", prm_.skin, "must be >= 0 (0: automatic)");
         if (!(prm_.contact.k_n > 0)) fail("k_n", prm_.contact.k_n, "must be > 0");
         if (!(prm_.contact.c_n >= 0)) fail("c_n", prm_.contact.c_n, "must be >= 0");
         if (prm_.check_interval < 1) fail("check_interval", prm_.check_interval, "must be >= 1");
@@ -450,6 +457,9 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
             d_sum += p.diam[i];
         }
         lever_ = h_sum > 0 ? h_sum / double(n) : 0.5 * d_sum / double(n);
+        if (auto_skin_)
+            prm_.skin = Real(2) * h_max_ + d_max_ + Real(kAutoSkin) < box_.max_min_image_reach() ? Real(kAutoSkin)
+                                                                                                 : Real(kSmallSkin);
         Real const reach = pair_reach();
         if (!(reach < box_.max_min_image_reach()))
         {
@@ -676,6 +686,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     double lever_ = 1;
     neighbor::CellGrid<Real> grid_{};
     int cells_ = 0, cell_cap_ = 0, nbr_cap_ = 0, build_lanes_ = 1;
+    bool auto_skin_ = false; // skin chosen per box in upload()
     std::uint64_t generation_ = 0;
     ResumeState<Real> resume_{};
 
