@@ -22,6 +22,12 @@ add_test(NAME sc_jam_cli
     ! '$<TARGET_FILE:sc_jam>' --no-such-flag 2>/dev/null
     '$<TARGET_FILE:sc_jam>' --no-such-flag 2>/dev/null || test $? -eq 2")
 
+# the README's config table is the one sc_jam generates from its key table (docs stay true)
+add_test(NAME sc_jam_readme_table
+  COMMAND bash -c "set -e; '$<TARGET_FILE:sc_jam>' --print-config-reference > '${CMAKE_CURRENT_BINARY_DIR}/reference.md'
+    missing=$(grep -v -x -F -f '${scpack_SOURCE_DIR}/README.md' '${CMAKE_CURRENT_BINARY_DIR}/reference.md' || true)
+    if [ -n \"$missing\" ]; then echo \"README.md lacks these lines of sc_jam --print-config-reference:\"; echo \"$missing\"; exit 1; fi")
+
 # write a tiny packing, then read it back with our own reader
 add_test(NAME sc_jam_h5_roundtrip
   COMMAND bash -c "set -e; mkdir -p '${work}/rt' && cd '${work}/rt'
@@ -35,6 +41,6 @@ add_test(NAME sc_jam_kill_resume
 add_test(NAME sc_jam_consumer
   COMMAND bash ${tools_src}/consumer.sh ${PROJECT_BINARY_DIR} ${tools_src}/consumer ${work}/consumer)
 
-set_tests_properties(sc_jam_bad_configs sc_jam_cli sc_jam_h5_roundtrip sc_jam_kill_resume sc_jam_consumer
+set_tests_properties(sc_jam_bad_configs sc_jam_cli sc_jam_readme_table sc_jam_h5_roundtrip sc_jam_kill_resume sc_jam_consumer
   PROPERTIES LABELS tools TIMEOUT 120)
 set_tests_properties(sc_jam_consumer PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
