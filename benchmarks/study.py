@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
 """Speed against accuracy: method variants on fixed scenes, against a tight reference.
 
-    python3 benchmarks/study.py run   --bench build/benchmarks/bench_fire_cuda --out study.jsonl [--quick]
+    python3 benchmarks/study.py run   --bench build/benchmarks/bench_fire_cuda --out study.jsonl
+                                      [--quick] [--alphas 20,40] [--seeds 1,2] [--budget S] [--skip done.jsonl]
     python3 benchmarks/study.py chart --in study.jsonl --png benchmarks/study.png --md benchmarks/study_table.md
 
 `run` minimises every scene once per variant (bench_fire converge, one JSON line each) and once
-with the reference: the default method with tolerances far tighter, in double precision.
+with the reference: the default method with tolerances far tighter, in double precision. The
+default runs on every seed (the seed-to-seed spread), the rest on the first; --budget stops
+starting runs after S seconds (variant-major order), --skip continues an earlier run.
 `chart` (needs matplotlib) computes the errors of E/N, p, z and f against the reference of the
 same scene, writes a markdown table, and draws time against error per scene with the Pareto
 front and the default marked.
