@@ -6,8 +6,9 @@
 // decisions, so it can be captured in a CUDA graph.
 //   1. BinRods:     atomically append each rod to its cell (capacity-checked); the counters
 //                   are zero on entry (ClearCells at setup, RebuildEpilogue after each build)
-//   2. SortCells:   sort each cell's slots by rod index -- atomic binning order is not
-//                   deterministic, the sorted cells are, and so is every list built from them
+//   2. SortCells:   put each cell's rods in index order (one thread per slot, by rank) --
+//                   atomic binning order is not deterministic, the sorted cells are, and so
+//                   is every list built from them
 //   3. BuildVerlet: for each rod, scan the stencil cells in a fixed order and keep j with
 //                   backbone distance < d_ij + skin. A tiled functor (core/tile.hpp): the
 //                   tile's lanes test one round of a cell's rods at once and compact the hits
@@ -56,31 +57,32 @@ template <class Real> struct BinRods
     }
 };
 
+// One index per cell slot (cells x capacity): the slot's rod goes to its rank among the
+// cell's rods, read from the binned (unordered) copy. Every slot is independent, so the
+// sort is as parallel as the binning; a cell's m entries are one or two cache lines.
 struct SortCells
 {
     int const* cell_count;
-    int* cell_slots;
+    int const* binned; // BinRods' output, in atomic order
+    int* cell_slots;   // the same rods, ascending
     int cell_capacity;
     int const* flags;
 
-    SCPACK_HD void operator()(int c) const
+    SCPACK_HD void operator()(int t) const
     {
         if (!(*flags & REBUILD_NEEDED))
             return;
-        int* s = cell_slots + c * cell_capacity;
+        int const c = t / cell_capacity, k = t - c * cell_capacity;
         int m = cell_count[c];
         m = m < cell_capacity ? m : cell_capacity;
-        for (int a = 1; a < m; ++a) // insertion sort: a cell holds a few tens of rods
-        {
-            int const v = s[a];
-            int b = a - 1;
-            while (b >= 0 && s[b] > v)
-            {
-                s[b + 1] = s[b];
-                --b;
-            }
-            s[b + 1] = v;
-        }
+        if (k >= m)
+            return;
+        int const* in = binned + c * cell_capacity;
+        int const v = in[k];
+        int rank = 0;
+        for (int q = 0; q < m; ++q)
+            rank += in[q] < v ? 1 : 0; // rod indices are distinct: ranks are a permutation
+        cell_slots[c * cell_capacity + rank] = v;
     }
 };
 

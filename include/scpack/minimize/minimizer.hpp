@@ -510,6 +510,9 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         }
         be_.resize(cell_count_, std::size_t(cells));
         be_.for_each(std::size_t(cells), kernels::ClearCells{be_.data(cell_count_)});
+        SCPACK_REQUIRE(double(cells) * double(cell_cap_) < 2147483647.0,
+                       "scpack::Minimizer: cell grid too large for 32-bit slot indices");
+        be_.resize(cell_binned_, std::size_t(cells) * std::size_t(cell_cap_));
         be_.resize(cell_slots_, std::size_t(cells) * std::size_t(cell_cap_));
         // lanes per rod in the tiled build: about one round of ballots per stencil cell
         build_lanes_ = 1;
@@ -544,10 +547,11 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     void build_neighbors()
     {
         int* flags = be_.data(flags_);
-        be_.for_each(n_, kernels::BinRods<Real>{be_.data(pos_), grid_, be_.data(cell_count_), be_.data(cell_slots_),
+        be_.for_each(n_, kernels::BinRods<Real>{be_.data(pos_), grid_, be_.data(cell_count_), be_.data(cell_binned_),
                                                 cell_cap_, flags});
-        be_.for_each(std::size_t(cells_),
-                     kernels::SortCells{be_.data(cell_count_), be_.data(cell_slots_), cell_cap_, flags});
+        be_.for_each(std::size_t(cells_) * std::size_t(cell_cap_),
+                     kernels::SortCells{be_.data(cell_count_), be_.data(cell_binned_), be_.data(cell_slots_),
+                                        cell_cap_, flags});
         be_.for_each_tiled(n_, build_lanes_, kernels::BuildVerlet<Real>{be_.data(pos_), be_.data(axis_), be_.data(half_len_),
                                                     be_.data(diam_), grid_, be_.data(cell_count_),
                                                     be_.data(cell_slots_), cell_cap_, be_.data(nbr_count_),
@@ -693,7 +697,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     DVec<Vec3<Real>> pos_, axis_, vel_, angmom_, force_, torque_, ref_pos_, ref_axis_;
     DVec<Quat<Real>> quat_;
     DVec<Real> energy_, diam_, half_len_, inv_inertia_;
-    DVec<int> cell_count_, cell_slots_, nbr_count_, nbr_list_, flags_;
+    DVec<int> cell_count_, cell_binned_, cell_slots_, nbr_count_, nbr_list_, flags_;
     DVec<FireState<Real>> fire_;
     DVec<StepSums<Real>> sums_;
     DVec<kernels::ContactTally<Real>> tally_;
