@@ -17,6 +17,7 @@
 #include <thrust/iterator/transform_iterator.h>
 #include <thrust/transform_reduce.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -355,6 +356,8 @@ class Thrust
     // Threads per rod in grouped kernels (CUDA): 1, 2, 4, 8, 16 or 32.
     void set_group_size(int g)
     {
+        if (g != 1 && g != 2 && g != 4 && g != 8 && g != 16 && g != 32)
+            throw std::invalid_argument("scpack::backends::Thrust: group size must be 1, 2, 4, 8, 16 or 32");
 #if SCPACK_THRUST_CUDA
         res_->group_size = g;
 #else
@@ -393,6 +396,7 @@ class Thrust
 
     // transform_reduce_into(), then then(0) on one thread once *out is written. On CUDA one
     // kernel (detail::reduce_then_kernel); elsewhere the reduction and a one-index launch.
+    // `init` must be the identity of `op` (every block starts from it).
     template <class T, class F, class Op, class Then>
     void transform_reduce_then(std::size_t n, F const& f, T init, Op const& op, T* out, Then const& then) const
     {
@@ -406,7 +410,7 @@ class Thrust
         }
         long long const m = static_cast<long long>(n);
         // about two blocks per SM, each a whole number of block-widths of indices
-        long long const max_blocks = res_->resident_threads() / 1024;
+        long long const max_blocks = std::max(1LL, res_->resident_threads() / 1024);
         long long chunk = ((m + max_blocks - 1) / max_blocks + block - 1) / block * block;
         chunk = chunk < block ? block : chunk;
         unsigned const blocks = unsigned(m > 0 ? (m + chunk - 1) / chunk : 1);

@@ -25,7 +25,7 @@ template <class Real> struct ParticleView
 struct NeighborView
 {
     int const* count; // neighbours of i
-    int const* list;  // list[i * stride + k], sorted by index
+    int const* list;  // list[i * stride + k], in the rebuild's deterministic stencil-scan order
     int stride;
 };
 

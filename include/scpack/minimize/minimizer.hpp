@@ -285,7 +285,8 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     // Continue from a saved state (checkpoint) bit-exactly: the arrays are uploaded as saved
     // (no wrapping, renormalisation or axial projection, which are not idempotent to the last
     // bit), axes are recomputed from the quaternions exactly as the drift kernel does, and
-    // forces are recomputed (the same bits: the sum runs over contacts in index order).
+    // forces are recomputed (the same bits: the list, and so the sum, is in the deterministic
+    // stencil-scan order of the rebuild).
     void restore(Packing<Real> const& p, ResumeState<Real> const& r)
     {
         upload(p, /*canonicalise=*/false);
@@ -318,6 +319,9 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         for (std::size_t i = 0; i < n_; ++i)
             for (int k = 0; k < cnt[i]; ++k)
                 res.push_back(all[i * std::size_t(nbr_cap_) + std::size_t(k)]);
+        // by (i, j): lists are in stencil-scan order, the output is in index order
+        std::sort(res.begin(), res.end(),
+                  [](Contact const& a, Contact const& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
         return res;
     }
 
@@ -518,6 +522,8 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         build_lanes_ = 1;
         while (build_lanes_ < 32 && build_lanes_ < per_cell)
             build_lanes_ *= 2;
+        SCPACK_REQUIRE(double(n_) * double(nbr_cap_) < 2147483647.0,
+                       "scpack::Minimizer: neighbour lists too large for 32-bit indices (N x list capacity)");
         be_.resize(nbr_count_, n_);
         be_.resize(nbr_list_, n_ * std::size_t(nbr_cap_));
     }
