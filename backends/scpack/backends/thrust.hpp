@@ -380,6 +380,7 @@ class Thrust
             if (res_->capturing)
                 throw std::runtime_error("scpack::backends::Thrust: reduction buffer grew during graph capture");
             synchronize();
+            res_->clear_graphs(); // captured graphs hold the old buffer's address
             if (res_->temp)
                 cuda_check(cudaFree(res_->temp), "cudaFree");
             cuda_check(cudaMalloc(&res_->temp, bytes), "cudaMalloc");
@@ -420,6 +421,7 @@ class Thrust
             if (res_->capturing)
                 throw std::runtime_error("scpack::backends::Thrust: reduction buffer grew during graph capture");
             synchronize();
+            res_->clear_graphs(); // captured graphs hold the old buffer's address
             if (res_->partials)
                 cuda_check(cudaFree(res_->partials), "cudaFree");
             cuda_check(cudaMalloc(&res_->partials, bytes), "cudaMalloc");
