@@ -157,21 +157,16 @@ TEST_CASE("neighbour list finds every contact: long rods alpha = 20", "[neighbor
 TEST_CASE("automatic skin: 0.8 where the minimum image allows it, else 0.3; a given skin is kept",
           "[neighbors]")
 {
-    init::RandomPackingSpec s;
-    s.n = 500;
-    s.alpha = 4;
-    s.seed = 5;
-    s.phi = 0.3; // edge ~ 22: half of it far above l_max + d_max + 0.8 = 7.8
     minimize::MinimizeParams<double> prm; // skin 0: automatic
     {
-        minimize::Minimizer<TestBackend> m(make_test_backend(), init::random_packing(s), prm);
+        // phi 0.3: edge ~ 22, half of it far above l_max + d_max + 0.8 = 7.8
+        minimize::Minimizer<TestBackend> m(make_test_backend(), test_harness::random_scene(500, 4, 0.3, 5), prm);
         REQUIRE(m.params().skin == 0.8);
         REQUIRE(m.pair_reach() < m.box().max_min_image_reach());
     }
-    s.n = 200;
     {
         // a box between the two limits: l_max + d_max + 0.3 < edge / 2 < l_max + d_max + 0.8
-        Packing<double> p = init::random_packing(s);
+        Packing<double> p = test_harness::random_scene(200, 4, 0.3, 5);
         double const base = 1.4 * 4 + 1.4;
         p.box.edge = 2 * (base + 0.55);
         for (auto& r : p.pos)

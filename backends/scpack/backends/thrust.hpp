@@ -374,18 +374,7 @@ class Thrust
         cuda_check(cub::DeviceReduce::Reduce(nullptr, bytes, it, out, static_cast<long long>(n), op, init,
                                              res_->stream),
                    "cub reduce (size)");
-        if (bytes > res_->temp_bytes)
-        {
-            // never inside a graph capture: the first (uncaptured) call sizes the buffer
-            if (res_->capturing)
-                throw std::runtime_error("scpack::backends::Thrust: reduction buffer grew during graph capture");
-            synchronize();
-            res_->clear_graphs(); // captured graphs hold the old buffer's address
-            if (res_->temp)
-                cuda_check(cudaFree(res_->temp), "cudaFree");
-            cuda_check(cudaMalloc(&res_->temp, bytes), "cudaMalloc");
-            res_->temp_bytes = bytes;
-        }
+        res_->reserve(res_->temp, res_->temp_bytes, bytes);
         cuda_check(cub::DeviceReduce::Reduce(res_->temp, bytes, it, out, static_cast<long long>(n), op, init,
                                              res_->stream),
                    "cub reduce");
@@ -416,24 +405,15 @@ class Thrust
         chunk = chunk < block ? block : chunk;
         unsigned const blocks = unsigned(m > 0 ? (m + chunk - 1) / chunk : 1);
         std::size_t const bytes = std::size_t(blocks) * sizeof(T);
-        if (bytes > res_->partial_bytes || !res_->ticket)
+        res_->reserve(res_->partials, res_->partial_bytes, bytes);
+        if (!res_->ticket) // zero once; the kernel's last block resets it after every use
         {
-            if (res_->capturing)
-                throw std::runtime_error("scpack::backends::Thrust: reduction buffer grew during graph capture");
-            synchronize();
-            res_->clear_graphs(); // captured graphs hold the old buffer's address
-            if (res_->partials)
-                cuda_check(cudaFree(res_->partials), "cudaFree");
-            cuda_check(cudaMalloc(&res_->partials, bytes), "cudaMalloc");
-            res_->partial_bytes = bytes;
-            if (!res_->ticket)
-            {
-                cuda_check(cudaMalloc(&res_->ticket, sizeof(unsigned)), "cudaMalloc");
-                cuda_check(cudaMemset(res_->ticket, 0, sizeof(unsigned)), "cudaMemset");
-            }
+            res_->reserve(res_->ticket, res_->ticket_bytes, sizeof(unsigned));
+            cuda_check(cudaMemset(res_->ticket, 0, sizeof(unsigned)), "cudaMemset");
         }
         detail::reduce_then_kernel<block><<<blocks, block, 0, res_->stream>>>(
-            m, chunk, f, init, op, out, then, static_cast<T*>(res_->partials), res_->ticket);
+            m, chunk, f, init, op, out, then, static_cast<T*>(res_->partials),
+            static_cast<unsigned*>(res_->ticket));
         cuda_check(cudaGetLastError(), "reduce-then kernel launch");
 #else
         transform_reduce_into(n, f, init, op, out);
@@ -518,7 +498,8 @@ class Thrust
         bool fuse_reductions = true;
         void* partials = nullptr;
         std::size_t partial_bytes = 0;
-        unsigned* ticket = nullptr;
+        void* ticket = nullptr; // unsigned, for reduce_then_kernel
+        std::size_t ticket_bytes = 0;
         long long resident = 0; // threads the GPU holds at once (SMs x threads per SM)
         std::uint64_t graph_generation = ~std::uint64_t(0);
         std::map<int, cudaGraphExec_t> graphs;
@@ -534,6 +515,22 @@ class Thrust
                 resident = static_cast<long long>(sms) * per_sm;
             }
             return resident;
+        }
+
+        // Grow a device scratch buffer to `bytes`. Never inside a graph capture (the first,
+        // uncaptured step sizes every buffer); cached graphs hold the old address, so they go.
+        void reserve(void*& ptr, std::size_t& have, std::size_t bytes)
+        {
+            if (bytes <= have)
+                return;
+            if (capturing)
+                throw std::runtime_error("scpack::backends::Thrust: scratch buffer grew during graph capture");
+            cuda_check(cudaStreamSynchronize(stream), "cudaStreamSynchronize");
+            clear_graphs();
+            if (ptr)
+                cuda_check(cudaFree(ptr), "cudaFree");
+            cuda_check(cudaMalloc(&ptr, bytes), "cudaMalloc");
+            have = bytes;
         }
 
         void clear_graphs()

@@ -375,9 +375,11 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     neighbor::CellGrid<Real> const& grid() const { return grid_; }
 
     // Largest centre distance at which two rods can be listed as neighbours.
-    Real pair_reach() const { return Real(2) * h_max_ + d_max_ + prm_.skin; }
+    Real pair_reach() const { return reach_with(prm_.skin); }
 
   private:
+    Real reach_with(Real skin) const { return Real(2) * h_max_ + d_max_ + skin; }
+
     void validate_params() const
     {
         auto fail = [](char const* field, double v, char const* why) {
@@ -462,8 +464,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         }
         lever_ = h_sum > 0 ? h_sum / double(n) : 0.5 * d_sum / double(n);
         if (auto_skin_)
-            prm_.skin = Real(2) * h_max_ + d_max_ + Real(kAutoSkin) < box_.max_min_image_reach() ? Real(kAutoSkin)
-                                                                                                 : Real(kSmallSkin);
+            prm_.skin = reach_with(Real(kAutoSkin)) < box_.max_min_image_reach() ? Real(kAutoSkin) : Real(kSmallSkin);
         Real const reach = pair_reach();
         if (!(reach < box_.max_min_image_reach()))
         {
