@@ -72,3 +72,29 @@ TEST_CASE("minimised packings agree in status, z, f and p", "[cross-backend]")
     REQUIRE(std::abs(oa.f - ob.f) < 4 * 1.414 * 0.0043);
     REQUIRE(std::abs(ob.p - oa.p) < 4 * 1.414 * 0.069 * 0.5 * (oa.p + ob.p));
 }
+
+TEST_CASE("conditional neighbour launches change nothing: the same trajectory bit for bit", "[cross-backend]")
+{
+    // On CUDA the rebuild kernels of a captured batch go into a conditional graph node, skipped
+    // when no rod has moved half the skin; the same kernels run in the same order otherwise.
+    // 3000 steps of an early relaxation (many rebuilds) with it on and off: equal bit for bit.
+    // (On the OpenMP device system run_if always launches, and this checks the harness only.)
+    auto const p = random_scene(1024, 10, 0.4, 5);
+    minimize::MinimizeParams<double> prm;
+    auto be_on = make_test_backend(), be_off = make_test_backend();
+    be_on.set_conditional_launches(true);
+    be_off.set_conditional_launches(false);
+    minimize::Minimizer<TestBackend> on(be_on, p, prm), off(be_off, p, prm);
+    on.run_steps(3000);
+    off.run_steps(3000);
+    INFO("rebuilds " << on.rebuilds() << " / " << off.rebuilds());
+    REQUIRE(on.rebuilds() > 10);
+    REQUIRE(on.rebuilds() == off.rebuilds());
+    auto const a = on.packing(), b = off.packing();
+    bool same = true;
+    for (std::size_t i = 0; i < a.pos.size(); ++i)
+        same = same && a.pos[i].x == b.pos[i].x && a.pos[i].y == b.pos[i].y && a.pos[i].z == b.pos[i].z &&
+               a.quat[i].w == b.quat[i].w && a.quat[i].x == b.quat[i].x;
+    REQUIRE(same);
+    REQUIRE(on.fire_state().energy == off.fire_state().energy);
+}

@@ -72,3 +72,79 @@ TEST_CASE("same seed, same threads: bit-identical packing", "[minimize][determin
                a.quat[i].z == b.quat[i].z;
     REQUIRE(same);
 }
+
+TEST_CASE("rods in cell order: a run restored from a checkpoint continues bit for bit", "[minimize][determinism]")
+{
+    // Large packings keep their rods in cell order on the device, re-sorted at every check
+    // boundary; the order must be a function of the positions alone, or a resumed run (which
+    // sorts on restore) would part from the uninterrupted one. Forced on for this small scene.
+    using M = minimize::Minimizer<TestBackend>;
+    minimize::MinimizeParams<double> prm;
+    prm.max_steps = 2000;
+    Packing<double> saved_packing;
+    minimize::ResumeState<double> saved;
+    bool have = false;
+    M a(make_test_backend(), small_scene(0.65, 9), prm);
+    a.set_rod_order(M::RodOrder::cell_sorted);
+    REQUIRE(a.cell_sorted_layout());
+    a.minimize({}, [&](M& m) {
+        if (have)
+            return;
+        saved_packing = m.packing();
+        saved = m.resume_state();
+        have = true;
+    });
+    REQUIRE(have);
+    REQUIRE(saved.fire.step == prm.check_interval);
+    M b(make_test_backend(), saved_packing, prm);
+    b.set_rod_order(M::RodOrder::cell_sorted);
+    b.restore(saved_packing, saved);
+    b.minimize();
+    auto const pa = a.packing(), pb = b.packing();
+    REQUIRE(a.fire_state().step == b.fire_state().step);
+    bool same = true;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+        same = same && pa.pos[i].x == pb.pos[i].x && pa.pos[i].y == pb.pos[i].y && pa.pos[i].z == pb.pos[i].z &&
+               pa.quat[i].w == pb.quat[i].w && pa.quat[i].x == pb.quat[i].x && pa.vel[i].x == pb.vel[i].x;
+    REQUIRE(same);
+}
+
+TEST_CASE("rods in cell order: the same packing, forces and contacts in the caller's order", "[minimize]")
+{
+    // The device layout must not show: against the layout as given, the same packing, per-rod
+    // forces to round-off (another summation order) and the same contact pairs.
+    using M = minimize::Minimizer<TestBackend>;
+    minimize::MinimizeParams<double> prm;
+    auto const p0 = small_scene(0.65, 4, 1000);
+    M given(make_test_backend(), p0, prm), sorted(make_test_backend(), p0, prm);
+    given.set_rod_order(M::RodOrder::as_given);
+    sorted.set_rod_order(M::RodOrder::cell_sorted);
+    auto const a = given.packing(), b = sorted.packing();
+    bool same = true;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        same = same && a.pos[i].x == b.pos[i].x && a.pos[i].y == b.pos[i].y && a.quat[i].w == b.quat[i].w &&
+               a.diam[i] == b.diam[i];
+    REQUIRE(same);
+    std::vector<Vec3<double>> fa, ta, fb, tb;
+    given.forces(fa, ta);
+    sorted.forces(fb, tb);
+    double df = 0, fmax = 0;
+    for (std::size_t i = 0; i < fa.size(); ++i)
+    {
+        df = std::max(df, norm(fa[i] - fb[i]) + norm(ta[i] - tb[i]));
+        fmax = std::max(fmax, norm(fa[i]));
+    }
+    REQUIRE(fmax > 0);
+    REQUIRE(df < 1e-12 * fmax * (1 + p0.max_length()));
+    auto const ca = given.contacts(), cb = sorted.contacts();
+    REQUIRE(ca.size() > 1000);
+    REQUIRE(ca.size() == cb.size());
+    for (std::size_t k = 0; k < ca.size(); ++k)
+    {
+        REQUIRE(ca[k].i == cb[k].i);
+        REQUIRE(ca[k].j == cb[k].j);
+        REQUIRE(cb[k].overlap == Approx(ca[k].overlap).margin(1e-12)); // overlaps of 1e-5 d: absolute
+        REQUIRE(norm(cb[k].normal - ca[k].normal) < 1e-12);
+        REQUIRE(norm(cb[k].force - ca[k].force) < 1e-12 * (1 + norm(ca[k].force)));
+    }
+}

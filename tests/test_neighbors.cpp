@@ -112,12 +112,15 @@ double max_backbone_move(Packing<double> const& a, Packing<double> const& b)
     return m;
 }
 
-void run_scene(init::RandomPackingSpec const& spec, long long steps)
+void run_scene(init::RandomPackingSpec const& spec, long long steps, bool cell_sorted = false)
 {
     Packing<double> const p0 = init::random_packing(spec);
     minimize::MinimizeParams<double> prm;
     prm.skin = 0.3; // fixed: the step counts below are calibrated so that rods move more than it
-    minimize::Minimizer<TestBackend> m(make_test_backend(), p0, prm);
+    using M = minimize::Minimizer<TestBackend>;
+    M m(make_test_backend(), p0, prm);
+    if (cell_sorted) // device slots permuted; contacts and forces must come back in p0's order
+        m.set_rod_order(M::RodOrder::cell_sorted);
     REQUIRE(m.pair_reach() < m.box().max_min_image_reach());
     compare_with_all_pairs(m, "after construction");
     m.run_steps(steps);
@@ -141,6 +144,49 @@ TEST_CASE("neighbour list finds every contact: alpha = 4, bidisperse", "[neighbo
     s.phi = 0.65; // jammed; edge ~ 17.4: 0.48 of it above l_max + d_max + skin = 7.3 at gamma 0.27
     s.seed = 3;
     run_scene(s, 400);
+}
+
+TEST_CASE("neighbour list finds every contact: a grid of 5+ cells a side (cell culling on)", "[neighbors]")
+{
+    // BuildVerlet skips stencil cells too far from a rod's backbone only where the stencil is
+    // full (>= 5 cells in every direction); the scenes above have smaller grids.
+    init::RandomPackingSpec s;
+    s.n = 1000;
+    s.alpha = 4;
+    s.phi = 0.65; // edge ~ 21.9: 6 cells of >= 7.3 / 2 a side, 5 along x at gamma = 0.27
+    s.seed = 5;
+    minimize::MinimizeParams<double> prm;
+    prm.skin = 0.3;
+    minimize::Minimizer<TestBackend> probe(make_test_backend(), init::random_packing(s), prm);
+    probe.shear(0.27);
+    REQUIRE(probe.grid().full_stencil());
+    run_scene(s, 400);
+    // Culling must drop no list entry, also none in the skin shell (which the contact
+    // comparison above cannot see): the same list sizes and the same trajectory bit for bit.
+    using M = minimize::Minimizer<TestBackend>;
+    M on(make_test_backend(), init::random_packing(s), prm), off(make_test_backend(), init::random_packing(s), prm);
+    off.set_cell_culling(false);
+    REQUIRE(on.neighbor_entries() == off.neighbor_entries());
+    long long const r_on = on.rebuilds(), r_off = off.rebuilds(); // off rebuilt once more, when set
+    on.run_steps(300);
+    off.run_steps(300);
+    REQUIRE(on.rebuilds() - r_on == off.rebuilds() - r_off);
+    REQUIRE(on.neighbor_entries() == off.neighbor_entries());
+    auto const a = on.packing(), b = off.packing();
+    bool same = true;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        same = same && a.pos[i].x == b.pos[i].x && a.pos[i].y == b.pos[i].y && a.pos[i].z == b.pos[i].z;
+    REQUIRE(same);
+}
+
+TEST_CASE("neighbour list finds every contact: rods in cell order on the device", "[neighbors]")
+{
+    init::RandomPackingSpec s;
+    s.n = 1000;
+    s.alpha = 4;
+    s.phi = 0.65;
+    s.seed = 6;
+    run_scene(s, 400, /*cell_sorted=*/true);
 }
 
 TEST_CASE("neighbour list finds every contact: long rods alpha = 20", "[neighbors]")

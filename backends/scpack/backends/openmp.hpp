@@ -89,6 +89,10 @@ class OpenMP
         then(0);
     }
 
+    // Launches that only matter when (*flag & mask) != 0 and check it themselves: on the host
+    // they simply run (the CUDA backend can skip them inside a graph).
+    template <class Body> void run_if(int const* /*flag*/, int /*mask*/, Body const& body) const { body(); }
+
     // A batch of identical steps: on the host simply a loop.
     template <class Step> void run_steps(int count, std::uint64_t /*generation*/, Step const& step) const
     {

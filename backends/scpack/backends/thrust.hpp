@@ -169,6 +169,13 @@ template <int G, class F> __global__ void tiled_kernel(long long n, F f)
         return;
     f(int(i), CudaTile<G>{t});
 }
+#if CUDART_VERSION >= 13000
+// The condition of a graph's IF node, from a device flag word (one thread).
+__global__ inline void set_condition_kernel(cudaGraphConditionalHandle handle, int const* flag, int mask)
+{
+    cudaGraphSetConditional(handle, (*flag & mask) ? 1u : 0u);
+}
+#endif
 } // namespace detail
 
 inline void cuda_check(cudaError_t e, char const* what)
@@ -431,6 +438,80 @@ class Thrust
 #endif
     }
 
+    // Launches (`body`) that only matter when (*flag & mask) != 0 and check it themselves.
+    // While a graph is being captured, with conditional launches on, they go into the body of
+    // a conditional IF node, set by a one-thread kernel from the flag: a step that needs no
+    // neighbour rebuild then pays one tiny node instead of the body's kernels. Otherwise the
+    // body is launched as it is. Either way the same kernels run in the same order when the
+    // flag is set, so results are identical.
+    template <class Body> void run_if(int const* flag, int mask, Body const& body) const
+    {
+#if SCPACK_THRUST_CUDA
+#if CUDART_VERSION >= 13000 // the capture-to-graph and edge-data forms used here (CUDA 13 API)
+        if (res_->capturing && res_->conditional)
+        {
+            cudaStream_t const main = res_->stream;
+            cudaStreamCaptureStatus status{};
+            cudaGraph_t graph = nullptr;
+            cudaGraphNode_t const* deps = nullptr;
+            cudaGraphEdgeData const* edges = nullptr;
+            std::size_t ndeps = 0;
+            cuda_check(cudaStreamGetCaptureInfo(main, &status, nullptr, &graph), "capture info");
+            cudaGraphConditionalHandle handle{};
+            cuda_check(cudaGraphConditionalHandleCreate(&handle, graph, 0, 0), "conditional handle");
+            detail::set_condition_kernel<<<1, 1, 0, main>>>(handle, flag, mask);
+            cuda_check(cudaGetLastError(), "set-condition kernel launch");
+            cuda_check(cudaStreamGetCaptureInfo(main, &status, nullptr, &graph, &deps, &edges, &ndeps), "capture info");
+            cudaGraphNodeParams params{};
+            params.type = cudaGraphNodeTypeConditional;
+            params.conditional.handle = handle;
+            params.conditional.type = cudaGraphCondTypeIf;
+            params.conditional.size = 1;
+            cudaGraphNode_t node = nullptr;
+            cuda_check(cudaGraphAddNode(&node, graph, deps, edges, ndeps, &params), "conditional node");
+            cuda_check(cudaStreamUpdateCaptureDependencies(main, &node, nullptr, 1, cudaStreamSetCaptureDependencies),
+                       "capture dependencies");
+            // capture the body into the node's graph, through a second stream
+            if (!res_->side_stream)
+                cuda_check(cudaStreamCreate(&res_->side_stream), "cudaStreamCreate");
+            cuda_check(cudaStreamBeginCaptureToGraph(res_->side_stream, params.conditional.phGraph_out[0], nullptr,
+                                                     nullptr, 0, cudaStreamCaptureModeThreadLocal),
+                       "begin body capture");
+            res_->stream = res_->side_stream;
+            try
+            {
+                body();
+            }
+            catch (...)
+            {
+                res_->stream = main;
+                throw;
+            }
+            res_->stream = main;
+            cudaGraph_t body_graph = nullptr;
+            cuda_check(cudaStreamEndCapture(res_->side_stream, &body_graph), "end body capture");
+            return;
+        }
+#endif
+#else
+        (void)flag;
+        (void)mask;
+#endif
+        body();
+    }
+
+    // Conditional launches in graphs (CUDA 13; see run_if; older toolkits launch the body).
+    void set_conditional_launches(bool on)
+    {
+#if SCPACK_THRUST_CUDA
+        if (res_->conditional != on)
+            res_->clear_graphs(); // cached graphs were captured the other way
+        res_->conditional = on;
+#else
+        (void)on;
+#endif
+    }
+
     // A batch of `count` identical steps. On CUDA the batch is captured once per
     // (generation, count) into a graph and replayed; `generation` changes whenever buffers or
     // the box change, since the graph holds the kernels' arguments by value.
@@ -496,6 +577,8 @@ class Thrust
         int group_size = 8;
         int tile_lanes = 0;
         bool fuse_reductions = true;
+        bool conditional = false;
+        cudaStream_t side_stream = nullptr; // captures the bodies of conditional nodes
         void* partials = nullptr;
         std::size_t partial_bytes = 0;
         void* ticket = nullptr; // unsigned, for reduce_then_kernel
@@ -548,6 +631,8 @@ class Thrust
                 cudaFree(partials);
             if (ticket)
                 cudaFree(ticket);
+            if (side_stream)
+                cudaStreamDestroy(side_stream);
             if (stream)
                 cudaStreamDestroy(stream);
         }

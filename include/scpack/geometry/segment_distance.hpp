@@ -58,7 +58,15 @@ template <class Real> SCPACK_INLINE Real clamp_to(Real x, Real h)
     return x < -h ? -h : (x > h ? h : x);
 }
 
+// Squared distance from the point r to the segment s u, s in [-h, h] (|u| = 1).
+template <class Real> SCPACK_HD inline Real point_segment_dist2(Vec3<Real> r, Vec3<Real> u, Real h)
+{
+    Vec3<Real> const d = r - clamp_to(dot(r, u), h) * u;
+    return dot(d, d);
+}
+
 // Exact closest points of two segments; u_i, u_j unit vectors, h_i, h_j >= 0 half-lengths.
+
 template <class Real>
 SCPACK_HD inline ClosestApproach<Real> closest_points_exact(Vec3<Real> r0, Vec3<Real> ui, Real hi,
                                                             Vec3<Real> uj, Real hj)

@@ -13,6 +13,8 @@
 //                   backbone distance < d_ij + skin. A tiled functor (core/tile.hpp): the
 //                   tile's lanes test one round of a cell's rods at once and compact the hits
 //                   with a ballot, so the list comes out in scan order whatever the tile size.
+//                   Stencil cells too far from the rod's backbone to hold a neighbour are
+//                   skipped (cell culling; exact, the list is unchanged).
 //   4. RebuildEpilogue (in the force kernel) clears the cell counters; FinishRebuild (one
 //                   thread, after it) counts the rebuild and clears the flag.
 // Overflows set flag bits; the host grows the buffers and repeats the batch.
@@ -103,6 +105,9 @@ template <class Real> struct BuildVerlet
     Vec3<Real>* ref_pos;
     Vec3<Real>* ref_axis;
     int* flags;
+    Real max_half_len; // h and d of the largest rods: how far a neighbour's centre can be
+    Real max_diam;
+    bool cull_cells = true; // off only to measure what culling saves (benchmarks)
 
     // Whether j is within d_ij + skin of rod i (backbone distance, exact geometry).
     SCPACK_HD bool near(Vec3<Real> const& xi, Vec3<Real> const& ui, Real hi, Real di, int j) const
@@ -127,10 +132,19 @@ template <class Real> struct BuildVerlet
         int const c0[3] = {grid.coord(f.x, 0), grid.coord(f.y, 1), grid.coord(f.z, 2)};
         int* out = nbr_list + i * nbr_capacity;
         int count = 0; // the same on every lane of the tile
+        // Cell culling: a neighbour's centre lies within h_max + d_ij + skin of rod i's
+        // backbone, so a cell whose centre is farther than that plus the cell's circumradius
+        // holds no neighbour and is not scanned (the list is unchanged; long rods skip most of
+        // the stencil). Needs the full stencil in every direction, where the stencil cell
+        // c0 + o is the image that holds the neighbours' nearest images.
+        bool const cull = cull_cells && grid.full_stencil();
+        Real const keep = (grid.circumradius() + max_half_len + Real(0.5) * (di + max_diam) + skin) * Real(1.0001);
         for (int oz = grid.offset_lo(2); oz <= grid.offset_hi(2); ++oz)
             for (int oy = grid.offset_lo(1); oy <= grid.offset_hi(1); ++oy)
                 for (int ox = grid.offset_lo(0); ox <= grid.offset_hi(0); ++ox)
                 {
+                    if (cull && geometry::point_segment_dist2(grid.centre_offset(c0, ox, oy, oz, f), ui, hi) > keep * keep)
+                        continue;
                     int const c = grid.flat(grid.wrap(c0[0] + ox, 0), grid.wrap(c0[1] + oy, 1),
                                             grid.wrap(c0[2] + oz, 2));
                     int m = cell_count[c];

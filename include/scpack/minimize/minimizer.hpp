@@ -4,7 +4,8 @@
 //
 // One step is a fixed sequence of backend launches with no host decision in it:
 //   Drift -> BinRods -> SortCells -> BuildVerlet -> PairForces(+kick) -> reduce, then Decide
-// (the three neighbour kernels return at once unless a rebuild is flagged on the device).
+// (the three neighbour kernels return at once unless a rebuild is flagged on the device; they
+// go through run_if, which the CUDA backend can turn into a conditional graph node).
 // The host looks at the device state once per `check_interval` steps: that is when overflow
 // flags are handled (restore the batch's snapshot, grow, repeat) and convergence is judged.
 //
@@ -15,7 +16,7 @@
 //   transform_reduce_then(n, f, init, op, T* out, then) (the reduction, then then(0));
 //   upload(std::vector<T> const&, vector<T>&);  download(vector<T> const&, std::vector<T>&);
 //   read(T const*) -> T;  write(T*, T);  copy(vector<T> const&, vector<T>&);
-//   run_steps(count, key, step);  name(), device()
+//   run_if(int const* flag, int mask, body);  run_steps(count, key, step);  name(), device()
 
 #include <algorithm>
 #include <chrono>
@@ -24,6 +25,7 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -37,6 +39,7 @@
 #include "scpack/kernels/integrate.hpp"
 #include "scpack/kernels/neighbor_kernels.hpp"
 #include "scpack/kernels/pair_forces.hpp"
+#include "scpack/kernels/reorder.hpp"
 #include "scpack/minimize/fire.hpp"
 #include "scpack/minimize/status.hpp"
 #include "scpack/neighbor/cell_grid.hpp"
@@ -158,6 +161,8 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
             // A fresh list and forces at every check boundary: a resumed run rebuilds there too,
             // and on CUDA the force sums' order depends on the list layout (threads of a tile
             // split the list), so this keeps resumed and uninterrupted runs bit-identical.
+            sort_rods(); // cell order of the current positions (large N): a pure function of
+                         // them, so a resumed run, which sorts on restore, stays bit-identical
             refresh_forces();
             // every decision of this check is made: the state is a clean resume point
             if (on_check)
@@ -258,6 +263,10 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         be_.download(quat_, p.quat);
         be_.download(vel_, p.vel);
         be_.download(angmom_, p.angmom);
+        to_caller_order(p.pos);
+        to_caller_order(p.quat);
+        to_caller_order(p.vel);
+        to_caller_order(p.angmom);
         p.diam = diam_host_;
         p.length = length_host_;
         return p;
@@ -268,6 +277,28 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     {
         be_.download(force_, f);
         be_.download(torque_, t);
+        to_caller_order(f);
+        to_caller_order(t);
+    }
+
+    // Rod order on the device. automatic: cell order from kSortMinRods rods up, where the
+    // per-rod arrays outgrow the caches (below that they fit in L2 and sorting buys nothing);
+    // cell_sorted / as_given force it either way (tests, benchmarks). Every output (packing,
+    // forces, contacts) is in the caller's order whatever the layout.
+    enum class RodOrder { automatic, cell_sorted, as_given };
+    static constexpr std::size_t kSortMinRods = 32768;
+    void set_rod_order(RodOrder o)
+    {
+        rod_order_ = o;
+        if (cell_sorted_layout())
+            sort_rods();
+        else if (!order_.empty())
+            apply_order(identity_order());
+        refresh_forces();
+    }
+    bool cell_sorted_layout() const
+    {
+        return rod_order_ == RodOrder::cell_sorted || (rod_order_ == RodOrder::automatic && n_ >= kSortMinRods);
     }
 
     FireState<Real> fire_state() const { return be_.read(be_.data(fire_)); }
@@ -281,6 +312,14 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
 
     // Neighbour-list rebuilds so far (carried across restore()).
     long long rebuilds() const { return be_.read(be_.data(flags_) + 1); }
+
+    // Skip stencil cells that cannot hold a neighbour (default; BuildVerlet). Off only to
+    // measure the saving: the lists are the same either way.
+    void set_cell_culling(bool on)
+    {
+        cull_cells_ = on;
+        refresh_forces(); // the list as the new setting builds it
+    }
 
     // Continue from a saved state (checkpoint) bit-exactly: the arrays are uploaded as saved
     // (no wrapping, renormalisation or axial projection, which are not idempotent to the last
@@ -319,6 +358,22 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         for (std::size_t i = 0; i < n_; ++i)
             for (int k = 0; k < cnt[i]; ++k)
                 res.push_back(all[i * std::size_t(nbr_cap_) + std::size_t(k)]);
+        if (!order_.empty()) // device slots -> caller's indices, i < j again
+            for (auto& c : res)
+            {
+                c.i = order_[std::size_t(c.i)];
+                c.j = order_[std::size_t(c.j)];
+                if (c.i > c.j)
+                {
+                    std::swap(c.i, c.j);
+                    std::swap(c.s_i, c.s_j);
+                    std::swap(c.end_i, c.end_j);
+                    c.normal = -c.normal;
+                    c.force = -c.force;
+                    c.com_sep = -c.com_sep;
+                    c.image = Vec3<int>{-c.image.x, -c.image.y, -c.image.z};
+                }
+            }
         // by (i, j): lists are in stencil-scan order, the output is in index order
         std::sort(res.begin(), res.end(),
                   [](Contact const& a, Contact const& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
@@ -494,6 +549,83 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
             be_.upload(std::vector<int>{0, 0}, flags_);
         setup_neighbors();
         ++generation_;
+        order_.clear(); // uploaded in the caller's order
+        sort_rods();
+    }
+
+    // ---- rod order (see RodOrder) ----
+    std::vector<int> identity_order() const
+    {
+        std::vector<int> o(n_);
+        std::iota(o.begin(), o.end(), 0);
+        return o;
+    }
+
+    // Cells in grid order, the rods of a cell by caller index: a counting sort, O(N).
+    void sort_rods()
+    {
+        if (!cell_sorted_layout())
+            return;
+        std::vector<Vec3<Real>> pos;
+        be_.download(pos_, pos);
+        to_caller_order(pos);
+        std::size_t const n = n_;
+        std::vector<int> cell(n), start(std::size_t(grid_.total()) + 1, 0);
+        for (std::size_t id = 0; id < n; ++id)
+        {
+            cell[id] = grid_.cell_of(pos[id]);
+            ++start[std::size_t(cell[id]) + 1];
+        }
+        for (std::size_t c = 1; c < start.size(); ++c)
+            start[c] += start[c - 1];
+        std::vector<int> order(n);
+        for (std::size_t id = 0; id < n; ++id)
+            order[std::size_t(start[std::size_t(cell[id])]++)] = int(id);
+        apply_order(order);
+    }
+
+    // Make device slot k hold caller rod order[k] (order: a permutation of 0..n-1).
+    void apply_order(std::vector<int> const& order)
+    {
+        std::vector<int> const& now = order_.empty() ? identity_order() : order_;
+        if (order == now)
+            return;
+        std::vector<int> slot_of(n_), from(n_);
+        for (std::size_t k = 0; k < n_; ++k)
+            slot_of[std::size_t(now[k])] = int(k);
+        for (std::size_t k = 0; k < n_; ++k)
+            from[k] = slot_of[std::size_t(order[k])];
+        be_.upload(from, reorder_from_);
+        be_.copy(pos_, s_pos_);
+        be_.copy(quat_, s_quat_);
+        be_.copy(axis_, s_axis_);
+        be_.copy(vel_, s_vel_);
+        be_.copy(angmom_, s_angmom_);
+        be_.copy(force_, s_force_);
+        be_.copy(torque_, s_torque_);
+        be_.copy(energy_, s_energy_);
+        be_.copy(diam_, s_diam_);
+        be_.copy(half_len_, s_half_len_);
+        be_.copy(inv_inertia_, s_inv_inertia_);
+        be_.for_each(n_, kernels::ReorderRods<Real>{view(), be_.data(s_pos_), be_.data(s_quat_), be_.data(s_axis_),
+                                                    be_.data(s_vel_), be_.data(s_angmom_), be_.data(s_force_),
+                                                    be_.data(s_torque_), be_.data(s_energy_), be_.data(s_diam_),
+                                                    be_.data(s_half_len_), be_.data(s_inv_inertia_), be_.data(diam_),
+                                                    be_.data(half_len_), be_.data(inv_inertia_),
+                                                    be_.data(reorder_from_)});
+        order_ = order;
+        flag_rebuild(); // list indices are slots: the caller refreshes forces after this
+    }
+
+    // Device-slot order -> the caller's order (host copies).
+    template <class T> void to_caller_order(std::vector<T>& v) const
+    {
+        if (order_.empty())
+            return;
+        std::vector<T> out(v.size());
+        for (std::size_t k = 0; k < v.size(); ++k)
+            out[std::size_t(order_[k])] = v[k];
+        v.swap(out);
     }
 
     void setup_neighbors()
@@ -563,7 +695,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
                                                     be_.data(diam_), grid_, be_.data(cell_count_),
                                                     be_.data(cell_slots_), cell_cap_, be_.data(nbr_count_),
                                                     be_.data(nbr_list_), nbr_cap_, prm_.skin, be_.data(ref_pos_),
-                                                    be_.data(ref_axis_), flags});
+                                                    be_.data(ref_axis_), flags, h_max_, d_max_, cull_cells_});
     }
 
     template <bool Damped, bool Kick> void pair_forces()
@@ -617,7 +749,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         int* flags = be_.data(flags_);
         be_.for_each(n_, kernels::Drift<Real>{view(), be_.data(fire_), box_, Real(1) / prm_.mass, be_.data(ref_pos_),
                                               be_.data(ref_axis_), Real(0.5) * prm_.skin, flags});
-        build_neighbors();
+        be_.run_if(flags, int(REBUILD_NEEDED), [this] { build_neighbors(); });
         if (prm_.contact.c_n > 0)
         {
             pair_forces<true, false>();
@@ -694,6 +826,11 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     box::PeriodicBox<Real> box_{};
     std::vector<Real> diam_host_, length_host_;
     Real h_max_ = 0, d_max_ = 0, d_min_ = 1;
+    bool cull_cells_ = true;
+    RodOrder rod_order_ = RodOrder::automatic;
+    std::vector<int> order_; // device slot -> caller's rod index; empty: the identity
+    DVec<int> reorder_from_;
+    DVec<Real> s_diam_, s_half_len_, s_inv_inertia_;
     double lever_ = 1;
     neighbor::CellGrid<Real> grid_{};
     int cells_ = 0, cell_cap_ = 0, nbr_cap_ = 0, build_lanes_ = 1;

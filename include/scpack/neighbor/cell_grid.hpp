@@ -44,6 +44,31 @@ template <class Real> struct CellGrid
     SCPACK_INLINE int offset_lo(int k) const { return n[k] >= 2 * span + 1 ? -span : 0; }
     SCPACK_INLINE int offset_hi(int k) const { return n[k] >= 2 * span + 1 ? span : n[k] - 1; }
 
+    // Whether every direction has 2 span + 1 cells or more (no whole-row stencils).
+    SCPACK_INLINE bool full_stencil() const
+    {
+        return n[0] >= 2 * span + 1 && n[1] >= 2 * span + 1 && n[2] >= 2 * span + 1;
+    }
+
+    // Half the longest body diagonal of a cell (a parallelepiped in a tilted box).
+    SCPACK_INLINE Real circumradius() const
+    {
+        Real const ax = box.edge / Real(n[0]), bx = box.strain * box.edge / Real(n[1]);
+        Real const by = box.edge / Real(n[1]), cz = box.edge / Real(n[2]);
+        Real const wide = (ax + (bx < 0 ? -bx : bx)); // |a + b| or |a - b|, the longer one
+        return Real(0.5) * std::sqrt(wide * wide + by * by + cz * cz);
+    }
+
+    // Centre of the (unwrapped) cell c0 + (ox, oy, oz) relative to the point of fractional
+    // coordinates f in cell c0, in Cartesian coordinates.
+    SCPACK_INLINE Vec3<Real> centre_offset(int const c0[3], int ox, int oy, int oz, Vec3<Real> f) const
+    {
+        Vec3<Real> const df{(Real(c0[0] + ox) + Real(0.5)) / Real(n[0]) - f.x,
+                            (Real(c0[1] + oy) + Real(0.5)) / Real(n[1]) - f.y,
+                            (Real(c0[2] + oz) + Real(0.5)) / Real(n[2]) - f.z};
+        return box.cartesian(df);
+    }
+
     SCPACK_INLINE int wrap(int c, int k) const
     {
         c %= n[k];
