@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One device call: configure and build everything with CUDA (sm_90), run the whole test suite
 # (CPU backends and the CUDA one), then the requested benchmark suite. Output under $OUT.
-#   bash benchmarks/gpu_session.sh [tests] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
+#   bash benchmarks/gpu_session.sh [tests] [profile] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
 #   suites: see benchmarks/run_all.py. REBUILD=0 reuses an existing build-gpu; DEADLINE=S
 #   gives a study without a budget the time left of S seconds from the start; SKIP="a.jsonl ..."
 #   continues a study, skipping the runs those files hold.
@@ -19,6 +19,13 @@ fi
 for s in "$@"; do
   case $s in
     tests) echo "build done at $(( $(date +%s) - T0 )) s"; (cd build-gpu && OMP_NUM_THREADS=16 ctest --output-on-failure -j4 > "$OUT/ctest.log" 2>&1; tail -25 "$OUT/ctest.log");;
+    profile) # per-kernel GPU times (Nsight Compute, clocks left alone) of ~20 steps after 1000
+      for sc in "6144 10 0.40" "6144 20 0.24"; do
+        f="$OUT/ncu_$(echo $sc | tr ' ' '_').csv"
+        timeout 150 ncu --clock-control none --metrics gpu__time_duration.sum --csv --launch-skip 6000 --launch-count 120 \
+          build-gpu/benchmarks/bench_fire_cuda steps $sc 1100 100 > "$f" 2>&1
+        python3 benchmarks/ncu_summary.py "$f"
+      done;;
     study) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --quick --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study-full) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study=*) # study=ALPHAS[:BUDGET_S]: the full study on those alphas, seeds 1 and 2

@@ -11,6 +11,7 @@ Suites
                       alpha = 10, 20, 40; the one-thread-per-rod build and skin 0.8 beside it
         gpu-cpu       the OpenMP backend on all cores of the same host
         gpu-converge  time from random start to the criterion, CUDA (and OpenMP once)
+  gpu-core  the headline rows of gpu-steps only (fits beside the build and the tests)
   scan  time to converge (and z, dz, p) over phi near jamming, to place "near jamming".
 Each run is one bench_fire process printing one JSON line; all lines go to --out.
 """
@@ -21,8 +22,10 @@ import subprocess
 import sys
 import time
 
-# "near jamming": phi chosen from the scan suite (benchmarks/RESULTS.md); jammed, small dz.
-NEAR_JAMMING = {10: 0.40, 20: 0.24, 40: 0.13}
+# "near jamming": phi chosen from the scan suite and the study (benchmarks/RESULTS.md); jammed,
+# small dz. alpha 10 was 0.40 until the study found that scene unjammed (E = 0) at its minimum;
+# the H100 rows of RESULTS 1a/1b were measured at 0.40.
+NEAR_JAMMING = {10: 0.45, 20: 0.24, 40: 0.13}
 
 
 def run(binary, args, timeout):
@@ -81,7 +84,7 @@ def main():
             f.write(json.dumps(r) + "\n")
         return r
 
-    steps_keys = ["backend", "threads", "n", "alpha", "phi", "group", "lanes", "fuse", "skin", "steps_per_s", "us_per_step",
+    steps_keys = ["backend", "threads", "n", "alpha", "phi", "group", "lanes", "fuse", "cond", "cull", "skin", "steps_per_s", "us_per_step",
                   "pair_evals_per_s", "list_entries", "rebuilds_timed", "device_gb", "e_per_n"]
     conv_keys = ["backend", "threads", "n", "alpha", "phi", "status", "steps", "seconds",
                  "steps_per_s", "e_per_n", "residual_force", "residual_torque", "z", "dz", "p"]
@@ -129,6 +132,22 @@ def main():
         # late in the relaxation (rebuilds rare): the force pass and the step floor
         go(cuda, ["steps", 6144, 20, NEAR_JAMMING[20], 40000, 20000])
         go(cuda, ["steps", 1000000, 10, NEAR_JAMMING[10], 3000, 1000])
+        print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
+    # The headline rows in a few minutes (a device call that also builds and runs the tests):
+    # the automatic skin (the default) beside skin 0.3 at the issue-4 target scene.
+    if a.suite == "gpu-core":
+        for n, alpha, warm, timed, extra in ((6144, 10, 2000, 20000, []), (3072, 20, 2000, 20000, []),
+                                             (6144, 20, 2000, 20000, []), (6144, 20, 2000, 20000, ["skin=0.3"]),
+                                             (6144, 20, 40000, 20000, []), (6144, 40, 2000, 20000, []),
+                                             (100000, 10, 300, 2000, []), (1000000, 10, 300, 300, []),
+                                             (1000000, 10, 1500, 1000, []),
+                                             # the rebuild kernels in a conditional graph node
+                                             (6144, 10, 2000, 20000, ["cond=1"]), (6144, 20, 2000, 20000, ["cond=1"]),
+                                             (6144, 20, 40000, 20000, ["cond=1"]), (1000000, 10, 1500, 1000, ["cond=1"]),
+                                             # every stencil cell scanned (no culling)
+                                             (6144, 20, 2000, 20000, ["cull=0"]), (100000, 10, 300, 2000, ["cull=0"]),
+                                             (1000000, 10, 300, 300, ["cull=0"])):
+            go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed] + ([0, 8] + extra if extra else []))
         print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
     if a.suite in ("gpu", "gpu-cpu", "all"):
         for alpha in (10, 20, 40):

@@ -38,12 +38,13 @@ VARIANTS = {
     "float": {"precision": "float"},
     "skin=0.15": {"skin": "0.15"},
     "skin=0.8": {"skin": "0.8"},
+    "skin=0.3": {"skin": "0.3"},  # the default before the automatic skin (0.8 where the box allows)
 }
 QUICK = ["default", "exact", "theta=0.02", "theta=0.3", "dt=0.02/0.4", "fire2", "loose tol", "float", "skin=0.8"]
 # The full study in priority order: with --budget, what runs first survives a cut.
 PRIORITY = ["default", "fire2", "skin=0.8", "exact", "theta=0.02", "theta=0.3", "smooth 0.1", "miss 0.1",
-            "dt=0.01/0.1", "dt=0.02/0.4", "tight tol", "loose tol", "float", "skin=0.15", "theta=0.05",
-            "theta=0.2"]
+            "dt=0.01/0.1", "dt=0.02/0.4", "tight tol", "loose tol", "float", "skin=0.15", "skin=0.3",
+            "theta=0.05", "theta=0.2"]
 
 
 def scenes(quick, alphas=None):
@@ -123,6 +124,16 @@ def chart(a):
         if len(rs) > 1:
             spread[scene] = max(max(abs(x["e_per_n"] - y["e_per_n"]) / max(y["e_per_n"], 1e-300),
                                     abs(x["p"] - y["p"]) / max(y["p"], 1e-300)) for x in rs for y in rs if x is not y)
+    # Runs from before the automatic skin (benchmarks/data/study_h100.jsonl): their "default" ran
+    # at skin 0.3, and the current default (0.8 where the box allows) is their "skin=0.8" run.
+    # Relabel so the red point is the current default; the seed-to-seed spread above stays that
+    # of the runs as made (two minima of one method).
+    for (scene, seed), vs in by.items():
+        d, s8 = vs.get("default"), vs.get("skin=0.8")
+        if d and s8 and "error" not in d and "error" not in s8 and d.get("skin") != s8.get("skin"):
+            old_default = vs.pop("default")
+            vs["default"] = vs.pop("skin=0.8")
+            vs.setdefault("skin=0.3", old_default)
     for (scene, seed), vs in sorted(by.items()):
         ref = vs.get("reference")
         if not ref or "error" in ref:
@@ -160,10 +171,11 @@ def chart(a):
     fig, axes = plt.subplots((k + cols - 1) // cols, cols, figsize=(5 * cols, 4 * ((k + cols - 1) // cols)),
                              squeeze=False)
     for ax, (scene, p) in zip(axes.flat, sorted(pts.items())):
-        for name, t, e, ok in p:
+        for name, t, e, ok in sorted(p, key=lambda q: q[0].startswith("default")):  # the default on top
             e = max(e, 1e-12)
-            ax.scatter(t, e, marker="o" if ok else "x", color="C3" if name.startswith("default") else "C0",
-                       zorder=3)
+            dflt = name.startswith("default")
+            ax.scatter(t, e, marker="o" if ok else "x", color="C3" if dflt else "C0", s=40 if dflt else 20,
+                       zorder=4 if dflt else 3)
             ax.annotate(name, (t, e), fontsize=6, xytext=(2, 2), textcoords="offset points")
         # Pareto front of converged variants: no other is both faster and more accurate
         conv = sorted([(t, max(e, 1e-12)) for _, t, e, ok in p if ok])
