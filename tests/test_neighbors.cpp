@@ -225,3 +225,29 @@ TEST_CASE("automatic skin: 0.8 where the minimum image allows it, else 0.3; a gi
         REQUIRE(g.params().skin == 0.5);
     }
 }
+
+TEST_CASE("cell culling keeps a neighbour in the skin shell at a cell corner", "[neighbors]")
+{
+    // The tightest case of the culling bound: j sits at the corner of its cell nearest to i,
+    // with i on the cell's diagonal through that corner, so j's cell centre is exactly
+    // |x_i - x_j| + circumradius from i. A pair inside the skin but not in contact is seen only
+    // in the list (not in the contacts), so count the list entries: i lists j and j lists i.
+    Packing<double> p;
+    p.box.edge = 10;
+    p.diam = {1, 1};
+    p.length = {0, 0}; // spheres: the backbone is the centre
+    p.quat = {Quat<double>{1, 0, 0, 0}, Quat<double>{1, 0, 0, 0}};
+    minimize::MinimizeParams<double> prm;
+    prm.skin = 0.3;
+    auto const grid = neighbor::make_cell_grid(p.box, 1.0 + prm.skin); // reach = l + d + skin
+    REQUIRE(grid.full_stencil());
+    double const a = p.box.edge / grid.n[0];
+    Vec3<double> const corner{4 * a, 4 * a, 4 * a};
+    Vec3<double> const u{1 / std::sqrt(3.0), 1 / std::sqrt(3.0), 1 / std::sqrt(3.0)};
+    double const gap = 1.0 + 0.9 * prm.skin; // beyond contact, inside the skin
+    p.pos = {corner - (gap - 1e-9) * u, corner + 1e-9 * u};
+    minimize::Minimizer<TestBackend> m(make_test_backend(), p, prm);
+    REQUIRE(m.grid().n[0] == grid.n[0]);
+    REQUIRE(m.contacts().empty());
+    REQUIRE(m.neighbor_entries() == 2);
+}
