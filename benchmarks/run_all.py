@@ -84,7 +84,7 @@ def main():
             f.write(json.dumps(r) + "\n")
         return r
 
-    steps_keys = ["backend", "threads", "n", "alpha", "phi", "group", "lanes", "fuse", "cond", "cull", "skin", "steps_per_s", "us_per_step",
+    steps_keys = ["backend", "threads", "n", "alpha", "phi", "group", "lanes", "fuse", "cond", "cull", "sorted", "skin", "steps_per_s", "us_per_step",
                   "pair_evals_per_s", "list_entries", "rebuilds_timed", "device_gb", "e_per_n"]
     conv_keys = ["backend", "threads", "n", "alpha", "phi", "status", "steps", "seconds",
                  "steps_per_s", "e_per_n", "residual_force", "residual_torque", "z", "dz", "p"]
@@ -146,7 +146,11 @@ def main():
                                              (6144, 20, 40000, 20000, ["cond=1"]), (1000000, 10, 1500, 1000, ["cond=1"]),
                                              # every stencil cell scanned (no culling)
                                              (6144, 20, 2000, 20000, ["cull=0"]), (100000, 10, 300, 2000, ["cull=0"]),
-                                             (1000000, 10, 300, 300, ["cull=0"])):
+                                             (1000000, 10, 300, 300, ["cull=0"]),
+                                             # rods as given (the default sorts from 32768 rods);
+                                             # a late 1e5 window for cost against N
+                                             (100000, 10, 300, 2000, ["sort=0"]), (1000000, 10, 300, 300, ["sort=0"]),
+                                             (100000, 10, 3000, 2000, [])):
             go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed] + ([0, 8] + extra if extra else []))
         print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
     if a.suite in ("gpu", "gpu-cpu", "all"):
