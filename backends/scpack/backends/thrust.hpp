@@ -121,6 +121,15 @@ __global__ void reduce_then_kernel(long long n, long long chunk, F f, T init, Op
     }
 }
 
+// Threads per block of the grouped and tiled launches, and the blocks for n indices of g
+// threads each.
+inline constexpr int kBlock = 256;
+inline unsigned blocks_for(std::size_t n, int g)
+{
+    long long const threads = static_cast<long long>(n) * g;
+    return unsigned((threads + kBlock - 1) / kBlock);
+}
+
 // Call launch(std::integral_constant<int, G>) for the power of two G = g in 1..32 (8 if g is
 // none of them): one place that turns a run-time width into a kernel template argument.
 template <class Launch> void with_width(int g, Launch&& launch)
@@ -305,11 +314,9 @@ class Thrust
         if (n == 0)
             return;
         int const g = res_->group_size;
-        long long const threads = static_cast<long long>(n) * g;
-        int const block = 256;
-        unsigned const blocks = unsigned((threads + block - 1) / block);
+        unsigned const blocks = detail::blocks_for(n, g);
         detail::with_width(g, [&](auto width) {
-            detail::grouped_kernel<decltype(width)::value><<<blocks, block, 0, res_->stream>>>((long long)n, f);
+            detail::grouped_kernel<decltype(width)::value><<<blocks, detail::kBlock, 0, res_->stream>>>((long long)n, f);
         });
         cuda_check(cudaGetLastError(), "grouped kernel launch");
 #else
@@ -334,11 +341,9 @@ class Thrust
             g *= 2;
         if (res_->tile_lanes > 1)
             g = res_->tile_lanes;
-        long long const threads = static_cast<long long>(n) * g;
-        int const block = 256;
-        unsigned const blocks = unsigned((threads + block - 1) / block);
+        unsigned const blocks = detail::blocks_for(n, g);
         detail::with_width(g, [&](auto width) {
-            detail::tiled_kernel<decltype(width)::value><<<blocks, block, 0, res_->stream>>>((long long)n, f);
+            detail::tiled_kernel<decltype(width)::value><<<blocks, detail::kBlock, 0, res_->stream>>>((long long)n, f);
         });
         cuda_check(cudaGetLastError(), "tiled kernel launch");
 #else

@@ -596,14 +596,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         for (std::size_t k = 0; k < n_; ++k)
             from[k] = slot_of[std::size_t(order[k])];
         be_.upload(from, reorder_from_);
-        be_.copy(pos_, s_pos_);
-        be_.copy(quat_, s_quat_);
-        be_.copy(axis_, s_axis_);
-        be_.copy(vel_, s_vel_);
-        be_.copy(angmom_, s_angmom_);
-        be_.copy(force_, s_force_);
-        be_.copy(torque_, s_torque_);
-        be_.copy(energy_, s_energy_);
+        snapshot(); // the batch snapshot's buffers are free between batches: the gather's source
         be_.copy(diam_, s_diam_);
         be_.copy(half_len_, s_half_len_);
         be_.copy(inv_inertia_, s_inv_inertia_);
@@ -613,7 +606,8 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
                                                     be_.data(s_half_len_), be_.data(s_inv_inertia_), be_.data(diam_),
                                                     be_.data(half_len_), be_.data(inv_inertia_),
                                                     be_.data(reorder_from_)});
-        order_ = order;
+        bool const identity = std::is_sorted(order.begin(), order.end()); // a sorted permutation
+        order_ = identity ? std::vector<int>{} : order;                    // empty: the identity
         flag_rebuild(); // list indices are slots: the caller refreshes forces after this
     }
 
