@@ -12,6 +12,8 @@ Suites
         gpu-cpu       the OpenMP backend on all cores of the same host
         gpu-converge  time from random start to the criterion, CUDA (and OpenMP once)
   gpu-core  the headline rows of gpu-steps only (fits beside the build and the tests)
+  gpu-fuse  the one-kernel force pass and one-thread-per-index launches against the launches
+            before them (ffuse=0 tfe=1), same call; cost against N from 1e4 to 1e6
   scan  time to converge (and z, dz, p) over phi near jamming, to place "near jamming".
 Each run is one bench_fire process printing one JSON line; all lines go to --out.
 """
@@ -84,7 +86,7 @@ def main():
             f.write(json.dumps(r) + "\n")
         return r
 
-    steps_keys = ["backend", "threads", "n", "alpha", "phi", "group", "lanes", "fuse", "cond", "cull", "sorted", "skin", "steps_per_s", "us_per_step",
+    steps_keys = ["backend", "threads", "n", "alpha", "phi", "group", "lanes", "fuse", "ffuse", "tfe", "cond", "cull", "sorted", "skin", "steps_per_s", "us_per_step",
                   "pair_evals_per_s", "list_entries", "rebuilds_timed", "device_gb", "e_per_n"]
     conv_keys = ["backend", "threads", "n", "alpha", "phi", "status", "steps", "seconds",
                  "steps_per_s", "e_per_n", "residual_force", "residual_torque", "z", "dz", "p"]
@@ -152,6 +154,22 @@ def main():
                                              (100000, 10, 300, 2000, ["sort=0"]), (1000000, 10, 300, 300, ["sort=0"]),
                                              (100000, 10, 3000, 2000, [])):
             go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed] + ([0, 8] + extra if extra else []))
+        print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
+    if a.suite == "gpu-fuse":
+        old = ["ffuse=0", "tfe=1"]  # the step's launches before they were fused
+        for n, alpha, warm, timed, variants in ((6144, 10, 2000, 20000, ([], old, ["ffuse=0"], ["tfe=1"])),
+                                                (6144, 20, 2000, 20000, ([], old)),
+                                                (6144, 20, 40000, 20000, ([], old)),
+                                                (3072, 20, 2000, 20000, ([], old)),
+                                                (6144, 40, 2000, 20000, ([], old)),
+                                                (10000, 10, 2000, 20000, ([], old)),
+                                                (10000, 10, 20000, 20000, ([],)),
+                                                (100000, 10, 300, 2000, ([], old, ["sort=0"])),
+                                                (100000, 10, 3000, 2000, ([],)),
+                                                (1000000, 10, 300, 300, ([], old, ["sort=0"])),
+                                                (1000000, 10, 1500, 1000, ([],))):
+            for extra in variants:
+                go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed, 0, 8] + extra)
         print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
     if a.suite in ("gpu", "gpu-cpu", "all"):
         for alpha in (10, 20, 40):

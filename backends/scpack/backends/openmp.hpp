@@ -89,6 +89,15 @@ class OpenMP
         then(0);
     }
 
+    // The grouped pass, then the reduction (the CUDA backend fuses all three into one kernel).
+    template <class F, class G, class T, class Op, class Then>
+    void for_each_grouped_reduce_then(std::size_t n, F const& f, G const& g, T init, Op const& op, T* out,
+                                      Then const& then) const
+    {
+        for_each_grouped(n, f);
+        transform_reduce_then(n, g, init, op, out, then);
+    }
+
     // Launches that only matter when (*flag & mask) != 0 and check it themselves: on the host
     // they simply run (the CUDA backend can skip them inside a graph).
     template <class Body> void run_if(int const* /*flag*/, int /*mask*/, Body const& body) const { body(); }

@@ -80,24 +80,15 @@ template <int G, class F> __global__ void grouped_kernel(long long n, F f)
         f.finish(int(i), p);
 }
 
-// transform_reduce_then in one kernel: every block reduces a contiguous chunk (each thread its
-// strided share, in index order; then cub::BlockReduce, whose order is fixed for a fixed block
-// size); the last block to finish (threadfence + ticket) combines the block partials in block
-// order, stores the result, resets the ticket and runs `then(0)`. Deterministic, and one graph
-// node instead of CUB's two plus a one-thread kernel.
-template <int Block, class T, class F, class Op, class Then>
-__global__ void reduce_then_kernel(long long n, long long chunk, F f, T init, Op op, T* out, Then then, T* partials,
-                                   unsigned* ticket)
+// The end of a one-kernel reduction: every block has its total in thread 0 (block_total);
+// thread 0 stores it, and the last block to finish (threadfence + ticket) combines the block
+// partials in block order, stores the result, resets the ticket and runs `then(0)`.
+// Deterministic: the order of every sum is fixed by the grid and block sizes.
+template <int Block, class T, class Op, class Then>
+__device__ void combine_blocks_then(T const& block_total, T init, Op const& op, T* out, Then const& then, T* partials,
+                                    unsigned* ticket, typename cub::BlockReduce<T, Block>::TempStorage& temp)
 {
-    using Reduce = cub::BlockReduce<T, Block>;
-    __shared__ typename Reduce::TempStorage temp;
     __shared__ bool last;
-    long long const lo = static_cast<long long>(blockIdx.x) * chunk;
-    long long const hi = lo + chunk < n ? lo + chunk : n;
-    T acc = init;
-    for (long long i = lo + threadIdx.x; i < hi; i += Block)
-        acc = op(acc, f(int(i)));
-    T const block_total = Reduce(temp).Reduce(acc, op);
     if (threadIdx.x == 0)
     {
         partials[blockIdx.x] = block_total;
@@ -112,7 +103,7 @@ __global__ void reduce_then_kernel(long long n, long long chunk, F f, T init, Op
     for (unsigned b = threadIdx.x; b < gridDim.x; b += Block)
         all = op(all, partials[b]); // written by other blocks before their fence and ticket
     __syncthreads();
-    T const total = Reduce(temp).Reduce(all, op);
+    T const total = cub::BlockReduce<T, Block>(temp).Reduce(all, op);
     if (threadIdx.x == 0)
     {
         *out = total;
@@ -120,6 +111,65 @@ __global__ void reduce_then_kernel(long long n, long long chunk, F f, T init, Op
         then(0);
     }
 }
+
+// transform_reduce_then in one kernel: every block reduces a contiguous chunk (each thread its
+// strided share, in index order; then cub::BlockReduce, whose order is fixed for a fixed block
+// size), and combine_blocks_then finishes. One graph node instead of CUB's two plus a
+// one-thread kernel.
+template <int Block, class T, class F, class Op, class Then>
+__global__ void reduce_then_kernel(long long n, long long chunk, F f, T init, Op op, T* out, Then then, T* partials,
+                                   unsigned* ticket)
+{
+    using Reduce = cub::BlockReduce<T, Block>;
+    __shared__ typename Reduce::TempStorage temp;
+    long long const lo = static_cast<long long>(blockIdx.x) * chunk;
+    long long const hi = lo + chunk < n ? lo + chunk : n;
+    T acc = init;
+    for (long long i = lo + threadIdx.x; i < hi; i += Block)
+        acc = op(acc, f(int(i)));
+    T const block_total = Reduce(temp).Reduce(acc, op);
+    combine_blocks_then<Block>(block_total, init, op, out, then, partials, ticket, temp);
+}
+
+// for_each_grouped_reduce_then in one kernel: the grouped kernel, then the thread that
+// finished index i evaluates g(i) (which may read what finish(i) just wrote, from its own
+// thread), the block reduces those, and combine_blocks_then finishes. The per-step forces,
+// reductions and FIRE decision in one launch, the terms of the sums never leaving registers.
+template <int G, int Block, class F, class Gf, class T, class Op, class Then>
+__global__ void grouped_reduce_then_kernel(long long n, F f, Gf g, T init, Op op, T* out, Then then, T* partials,
+                                           unsigned* ticket)
+{
+    using Reduce = cub::BlockReduce<T, Block>;
+    __shared__ typename Reduce::TempStorage temp;
+    long long const tid = static_cast<long long>(blockIdx.x) * Block + threadIdx.x;
+    long long const i = tid / G;
+    int const lane = int(tid % G);
+    bool const active = i < n;
+    typename F::Partial p{};
+    if (active)
+        p = f.partial(int(i), lane, G);
+#pragma unroll
+    for (int d = G / 2; d > 0; d /= 2)
+        p = F::combine(p, shfl_down_pod(p, d, G));
+    T mine = init;
+    if (active && lane == 0)
+    {
+        f.finish(int(i), p);
+        mine = g(int(i));
+    }
+    T const block_total = Reduce(temp).Reduce(mine, op);
+    combine_blocks_then<Block>(block_total, init, op, out, then, partials, ticket, temp);
+}
+
+// One thread per index (for_each on CUDA). Thrust's for_each_n gives each thread two indices
+// in blocks of 256, so a latency-bound pass over a few thousand rods ran on a dozen SMs.
+template <class F> __global__ void for_each_kernel(long long n, F f)
+{
+    long long const i = static_cast<long long>(blockIdx.x) * blockDim.x + threadIdx.x;
+    if (i < n)
+        f(int(i));
+}
+inline constexpr int kForEachBlock = 128;
 
 // Threads per block of the grouped and tiled launches, and the blocks for n indices of g
 // threads each.
@@ -304,7 +354,32 @@ class Thrust
 
     template <class F> void for_each(std::size_t n, F const& f) const
     {
+#if SCPACK_THRUST_CUDA
+        if (!res_->thrust_for_each)
+        {
+            if (n == 0)
+                return;
+            long long const m = static_cast<long long>(n);
+            unsigned const blocks = unsigned((m + detail::kForEachBlock - 1) / detail::kForEachBlock);
+            detail::for_each_kernel<<<blocks, detail::kForEachBlock, 0, res_->stream>>>(m, f);
+            cuda_check(cudaGetLastError(), "for_each kernel launch");
+            return;
+        }
+#endif
         thrust::for_each_n(policy(), thrust::counting_iterator<int>(0), static_cast<long long>(n), f);
+    }
+
+    // for_each through Thrust's for_each_n (CUB's two indices per thread) instead of one
+    // thread per index (CUDA; off by default, for comparison).
+    void set_thrust_for_each(bool on)
+    {
+#if SCPACK_THRUST_CUDA
+        if (res_->thrust_for_each != on)
+            res_->clear_graphs();
+        res_->thrust_for_each = on;
+#else
+        (void)on;
+#endif
     }
 
     // Grouped functor (partial/combine/finish): on CUDA a tile of group_size threads per index.
@@ -418,18 +493,56 @@ class Thrust
         unsigned const blocks = unsigned(m > 0 ? (m + chunk - 1) / chunk : 1);
         std::size_t const bytes = std::size_t(blocks) * sizeof(T);
         res_->reserve(res_->partials, res_->partial_bytes, bytes);
-        if (!res_->ticket) // zero once; the kernel's last block resets it after every use
-        {
-            res_->reserve(res_->ticket, res_->ticket_bytes, sizeof(unsigned));
-            cuda_check(cudaMemset(res_->ticket, 0, sizeof(unsigned)), "cudaMemset");
-        }
         detail::reduce_then_kernel<block><<<blocks, block, 0, res_->stream>>>(
-            m, chunk, f, init, op, out, then, static_cast<T*>(res_->partials),
-            static_cast<unsigned*>(res_->ticket));
+            m, chunk, f, init, op, out, then, static_cast<T*>(res_->partials), res_->ticket_word());
         cuda_check(cudaGetLastError(), "reduce-then kernel launch");
 #else
         transform_reduce_into(n, f, init, op, out);
         for_each(1, then);
+#endif
+    }
+
+    // for_each_grouped(n, f), then transform_reduce_then(n, g, ...), where g(i) may read what
+    // f.finish(i) wrote for index i (and nothing f writes for other indices). On CUDA one
+    // kernel (detail::grouped_reduce_then_kernel) while the grid stays small enough for one
+    // block to combine the block partials quickly; elsewhere, or with fused forces off, the
+    // two launches.
+    template <class F, class G, class T, class Op, class Then>
+    void for_each_grouped_reduce_then(std::size_t n, F const& f, G const& g, T init, Op const& op, T* out,
+                                      Then const& then) const
+    {
+#if SCPACK_THRUST_CUDA
+        constexpr int block = detail::kBlock;
+        constexpr unsigned max_blocks = 4096;
+        int const gs = res_->group_size;
+        unsigned const blocks = n > 0 ? detail::blocks_for(n, gs) : 1;
+        if (res_->fuse_reductions && res_->fuse_forces && blocks <= max_blocks)
+        {
+            res_->reserve(res_->partials, res_->partial_bytes, std::size_t(blocks) * sizeof(T));
+            unsigned* ticket = res_->ticket_word();
+            detail::with_width(gs, [&](auto width) {
+                detail::grouped_reduce_then_kernel<decltype(width)::value, block>
+                    <<<blocks, block, 0, res_->stream>>>((long long)n, f, g, init, op, out, then,
+                                                         static_cast<T*>(res_->partials), ticket);
+            });
+            cuda_check(cudaGetLastError(), "grouped reduce-then kernel launch");
+            return;
+        }
+#endif
+        for_each_grouped(n, f);
+        transform_reduce_then(n, g, init, op, out, then);
+    }
+
+    // Fuse the force pass into the reduction and decision kernel (CUDA; default on; off for
+    // comparison; needs fused reductions).
+    void set_fuse_forces(bool on)
+    {
+#if SCPACK_THRUST_CUDA
+        if (res_->fuse_forces != on)
+            res_->clear_graphs();
+        res_->fuse_forces = on;
+#else
+        (void)on;
 #endif
     }
 
@@ -586,11 +699,25 @@ class Thrust
         cudaStream_t side_stream = nullptr; // captures the bodies of conditional nodes
         void* partials = nullptr;
         std::size_t partial_bytes = 0;
-        void* ticket = nullptr; // unsigned, for reduce_then_kernel
+        void* ticket = nullptr; // unsigned, for the one-kernel reductions
         std::size_t ticket_bytes = 0;
+        bool fuse_forces = true;
+        bool thrust_for_each = false;
         long long resident = 0; // threads the GPU holds at once (SMs x threads per SM)
         std::uint64_t graph_generation = ~std::uint64_t(0);
         std::map<int, cudaGraphExec_t> graphs;
+
+        // The ticket of the one-kernel reductions: zeroed once; their last block resets it
+        // after every use.
+        unsigned* ticket_word()
+        {
+            if (!ticket)
+            {
+                reserve(ticket, ticket_bytes, sizeof(unsigned));
+                cuda_check(cudaMemset(ticket, 0, sizeof(unsigned)), "cudaMemset");
+            }
+            return static_cast<unsigned*>(ticket);
+        }
 
         long long resident_threads()
         {

@@ -4,6 +4,7 @@
 //
 // One step is a fixed sequence of backend launches with no host decision in it:
 //   Drift -> BinRods -> SortCells -> BuildVerlet -> PairForces(+kick) -> reduce, then Decide
+// (on CUDA the last three are one kernel unless damping is on: for_each_grouped_reduce_then)
 // (the three neighbour kernels return at once unless a rebuild is flagged on the device; they
 // go through run_if, which the CUDA backend can turn into a conditional graph node).
 // The host looks at the device state once per `check_interval` steps: that is when overflow
@@ -14,6 +15,7 @@
 //   for_each(n, f);  for_each_grouped(n, f) (see kernels/pair_forces.hpp);
 //   for_each_tiled(n, lanes_hint, f) (core/tile.hpp);  transform_reduce_into(n, f, init, op, T* out);
 //   transform_reduce_then(n, f, init, op, T* out, then) (the reduction, then then(0));
+//   for_each_grouped_reduce_then(n, f, g, init, op, T* out, then) (the two above in sequence);
 //   upload(std::vector<T> const&, vector<T>&);  download(vector<T> const&, std::vector<T>&);
 //   read(T const*) -> T;  write(T*, T);  copy(vector<T> const&, vector<T>&);
 //   run_if(int const* flag, int mask, body);  run_steps(count, key, step);  name(), device()
@@ -692,13 +694,15 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
                                                     be_.data(ref_axis_), flags, h_max_, d_max_, cull_cells_});
     }
 
-    template <bool Damped, bool Kick> void pair_forces()
+    template <bool Damped, bool Kick> kernels::PairForces<Real, Damped, Kick> pair_forces_pass()
     {
-        be_.for_each_grouped(n_, kernels::PairForces<Real, Damped, Kick>{view(), nbr_view(), box_, prm_.contact,
-                                                                  be_.data(fire_), Real(1) / prm_.mass,
-                                                                  kernels::RebuildEpilogue{be_.data(flags_),
-                                                                                           be_.data(cell_count_),
-                                                                                           cells_, int(n_)}});
+        return {view(),
+                nbr_view(),
+                box_,
+                prm_.contact,
+                be_.data(fire_),
+                Real(1) / prm_.mass,
+                kernels::RebuildEpilogue{be_.data(flags_), be_.data(cell_count_), cells_, int(n_)}};
     }
 
     void reduce_sums()
@@ -716,9 +720,9 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         {
             build_neighbors();
             if (prm_.contact.c_n > 0)
-                pair_forces<true, false>();
+                be_.for_each_grouped(n_, pair_forces_pass<true, false>());
             else
-                pair_forces<false, false>();
+                be_.for_each_grouped(n_, pair_forces_pass<false, false>());
             be_.for_each(1, kernels::FinishRebuild{be_.data(flags_)});
             if (!handle_overflow())
                 break;
@@ -744,20 +748,20 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         be_.for_each(n_, kernels::Drift<Real>{view(), be_.data(fire_), box_, Real(1) / prm_.mass, be_.data(ref_pos_),
                                               be_.data(ref_axis_), Real(0.5) * prm_.skin, flags});
         be_.run_if(flags, int(REBUILD_NEEDED), [this] { build_neighbors(); });
-        if (prm_.contact.c_n > 0)
-        {
-            pair_forces<true, false>();
-            be_.for_each(n_, kernels::Kick<Real>{view(), be_.data(fire_), Real(1) / prm_.mass});
-        }
-        else
-            pair_forces<false, true>();
-        // the step's reductions, then the policy's decision on the device (one kernel on CUDA)
+        // the forces, then the step's reductions and the policy's decision on the device
         using Decide = typename Policy::Decide;
-        be_.transform_reduce_then(n_, kernels::StepSumsOf<Real>{view(), prm_.mass, be_.data(fire_)},
-                                  StepSums<Real>{}, CombineStepSums<Real>{}, be_.data(sums_),
-                                  kernels::AndThen<Decide, kernels::FinishRebuild>{
-                                      Decide{be_.data(fire_), be_.data(sums_), prm_.policy},
-                                      kernels::FinishRebuild{flags}});
+        kernels::StepSumsOf<Real> const terms{view(), prm_.mass, be_.data(fire_)};
+        kernels::AndThen<Decide, kernels::FinishRebuild> const decide{
+            Decide{be_.data(fire_), be_.data(sums_), prm_.policy}, kernels::FinishRebuild{flags}};
+        if (prm_.contact.c_n > 0) // damping reads neighbours' velocities: kick after all forces
+        {
+            be_.for_each_grouped(n_, pair_forces_pass<true, false>());
+            be_.for_each(n_, kernels::Kick<Real>{view(), be_.data(fire_), Real(1) / prm_.mass});
+            be_.transform_reduce_then(n_, terms, StepSums<Real>{}, CombineStepSums<Real>{}, be_.data(sums_), decide);
+        }
+        else // forces, kick, reductions and decision: one kernel on CUDA
+            be_.for_each_grouped_reduce_then(n_, pair_forces_pass<false, true>(), terms, StepSums<Real>{},
+                                             CombineStepSums<Real>{}, be_.data(sums_), decide);
     }
 
     // `count` steps; on a buffer overflow the batch is repeated from its snapshot.
