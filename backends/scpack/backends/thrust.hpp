@@ -61,21 +61,28 @@ template <class T> __device__ T shfl_down_pod(T const& v, int delta, int width)
     return out;
 }
 
-// One tile of G threads per index: partial sums, a tree reduction by shuffles (fixed order,
-// so deterministic), and the tile's first lane finishes. Every thread of a warp reaches the
-// shuffles: threads past the end only carry an empty partial.
-template <int G, class F> __global__ void grouped_kernel(long long n, F f)
+// A grouped functor's total for index i on a tile of G threads: each lane's partial sum, then
+// a tree reduction by shuffles (fixed order, so deterministic); lane 0 holds the total. Every
+// thread of a warp must call it: threads past the end (active false) carry an empty partial.
+template <int G, class F> __device__ typename F::Partial tile_total(F const& f, long long i, int lane, bool active)
 {
-    long long const tid = static_cast<long long>(blockIdx.x) * blockDim.x + threadIdx.x;
-    long long const i = tid / G;
-    int const lane = int(tid % G);
-    bool const active = i < n;
     typename F::Partial p{};
     if (active)
         p = f.partial(int(i), lane, G);
 #pragma unroll
     for (int d = G / 2; d > 0; d /= 2)
         p = F::combine(p, shfl_down_pod(p, d, G));
+    return p;
+}
+
+// One tile of G threads per index; the tile's first lane finishes.
+template <int G, class F> __global__ void grouped_kernel(long long n, F f)
+{
+    long long const tid = static_cast<long long>(blockIdx.x) * blockDim.x + threadIdx.x;
+    long long const i = tid / G;
+    int const lane = int(tid % G);
+    bool const active = i < n;
+    typename F::Partial const p = tile_total<G>(f, i, lane, active);
     if (active && lane == 0)
         f.finish(int(i), p);
 }
@@ -145,12 +152,7 @@ __global__ void grouped_reduce_then_kernel(long long n, F f, Gf g, T init, Op op
     long long const i = tid / G;
     int const lane = int(tid % G);
     bool const active = i < n;
-    typename F::Partial p{};
-    if (active)
-        p = f.partial(int(i), lane, G);
-#pragma unroll
-    for (int d = G / 2; d > 0; d /= 2)
-        p = F::combine(p, shfl_down_pod(p, d, G));
+    typename F::Partial const p = tile_total<G>(f, i, lane, active);
     T mine = init;
     if (active && lane == 0)
     {
