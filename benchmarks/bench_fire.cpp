@@ -71,7 +71,7 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
     be.set_group_size(group);
     be.set_tile_lanes(int(o.num("lanes", 0)));
     be.set_fuse_reductions(o.num("fuse", 1) != 0);
-    be.set_fuse_forces(o.num("ffuse", 1) != 0);
+    be.set_fuse_forces(o.num("ffuse", 0) != 0);
     be.set_thrust_for_each(o.num("tfe", 0) != 0);
     be.set_conditional_launches(o.num("cond", 0) != 0);
 #endif
@@ -120,7 +120,7 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
                     "\"e_per_n\":%.6e,\"max_force\":%.3e,\"device_gb\":%.3f}\n",
                     Backend::name().c_str(), be.device().c_str(), be.threads(), group, prec, spec.n, spec.alpha,
                     spec.phi, double(m.box().edge), m.grid().n[0], timed, int(o.num("lanes", 0)), int(o.num("fuse", 1)),
-                    int(o.num("ffuse", 1)), int(o.num("tfe", 0)), int(o.num("cond", 0)), int(o.num("cull", 1)),
+                    int(o.num("ffuse", 0)), int(o.num("tfe", 0)), int(o.num("cond", 0)), int(o.num("cull", 1)),
                     int(m.cell_sorted_layout()), double(m.params().skin), secs, double(timed) / secs,
                     secs / double(timed) * 1e6, 0.5 * double(entries + entries1) * double(timed) / secs, entries,
                     c.size(), m.rebuilds(), m.rebuilds() - rebuilds0, double(fs1.energy) / spec.n, std::sqrt(double(fs1.max_force2)), mem);

@@ -12,8 +12,9 @@ Suites
         gpu-cpu       the OpenMP backend on all cores of the same host
         gpu-converge  time from random start to the criterion, CUDA (and OpenMP once)
   gpu-core  the headline rows of gpu-steps only (fits beside the build and the tests)
-  gpu-fuse  the one-kernel force pass and one-thread-per-index launches against the launches
-            before them (ffuse=0 tfe=1), same call; cost against N from 1e4 to 1e6
+  gpu-fuse  one-thread-per-index launches against Thrust's for_each_n (tfe=1), and the
+            force pass fused into the reduction kernel (ffuse=1), same call
+  gpu-scale cost per step against N from 1e4 to 1e6, and rods in cell order against as given
   scan  time to converge (and z, dz, p) over phi near jamming, to place "near jamming".
 Each run is one bench_fire process printing one JSON line; all lines go to --out.
 """
@@ -156,17 +157,19 @@ def main():
             go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed] + ([0, 8] + extra if extra else []))
         print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
     if a.suite == "gpu-fuse":
-        old = ["ffuse=0", "tfe=1"]  # the step's launches before they were fused
-        for n, alpha, warm, timed, variants in ((6144, 10, 2000, 20000, ([], old, ["ffuse=0"], ["tfe=1"])),
-                                                (6144, 20, 2000, 20000, ([], old)),
-                                                (6144, 20, 40000, 20000, ([], old)),
-                                                (3072, 20, 2000, 20000, ([], old)),
-                                                (6144, 40, 2000, 20000, ([], old)),
-                                                (10000, 10, 2000, 20000, ([], old)),
-                                                (10000, 10, 20000, 20000, ([],)),
-                                                (100000, 10, 300, 2000, ([], old, ["sort=0"])),
+        # for_each one thread per index (default) against Thrust's for_each_n (tfe=1, the
+        # launches before), and the force pass fused into the reduction kernel (ffuse=1, off)
+        for n, alpha, warm, timed in ((6144, 10, 2000, 20000), (6144, 20, 2000, 20000), (6144, 20, 40000, 20000),
+                                      (3072, 20, 2000, 20000), (6144, 40, 2000, 20000), (10000, 10, 2000, 20000)):
+            for extra in ([], ["tfe=1"], ["ffuse=1"]):
+                go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed, 0, 8] + extra)
+        print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
+    if a.suite == "gpu-scale":
+        # cost against N from 1e4 to 1e6 (early and late windows) and the cell order of rods
+        for n, alpha, warm, timed, variants in ((10000, 10, 2000, 20000, ([],)), (10000, 10, 20000, 20000, ([],)),
+                                                (100000, 10, 300, 2000, ([], ["sort=0"])),
                                                 (100000, 10, 3000, 2000, ([],)),
-                                                (1000000, 10, 300, 300, ([], old, ["sort=0"])),
+                                                (1000000, 10, 300, 300, ([], ["sort=0"])),
                                                 (1000000, 10, 1500, 1000, ([],))):
             for extra in variants:
                 go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed, 0, 8] + extra)

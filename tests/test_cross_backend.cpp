@@ -99,15 +99,17 @@ TEST_CASE("conditional neighbour launches change nothing: the same trajectory bi
     REQUIRE(on.fire_state().energy == off.fire_state().energy);
 }
 
-TEST_CASE("forces, reductions and FIRE decision in one kernel: the trajectory of separate launches", "[cross-backend]")
+TEST_CASE("forces, reductions and FIRE decision in one kernel: the step of separate launches", "[cross-backend]")
 {
-    // On CUDA the undamped step's force pass, its reductions and the FIRE decision are one
-    // kernel (for_each_grouped_reduce_then), against a force kernel and a reduction kernel with
-    // fused forces off. Forces are summed the same way in both, so the first step moves every
+    // On CUDA, with fused forces on, the undamped step's force pass, its reductions and the
+    // FIRE decision are one kernel (for_each_grouped_reduce_then), against a force kernel and
+    // a reduction kernel. Forces are summed the same way in both, so the first step moves every
     // rod bit for bit the same; the step sums are added in another order (per force block
-    // instead of per chunk), so later steps part by round-off only. A lost or doubled block
-    // partial would change the energy and power and with them every later decision.
-    // (On the OpenMP device system both are the same launches, and this checks the harness.)
+    // instead of per chunk), so the FIRE state agrees to round-off, and a few steps later the
+    // rods still agree to round-off. A lost or doubled block partial would change the energy,
+    // power and largest force at once. (Over thousands of steps the two part: FIRE's P <= 0
+    // restarts turn round-off into different trajectories, 0.17 d after 2000 steps on an H100.)
+    // On the OpenMP device system both are the same launches, and this checks the harness.
     auto const p = random_scene(1024, 10, 0.4, 7);
     minimize::MinimizeParams<double> prm;
     auto be_fused = make_test_backend(), be_split = make_test_backend();
@@ -122,20 +124,22 @@ TEST_CASE("forces, reductions and FIRE decision in one kernel: the trajectory of
         same = same && a.pos[i].x == b.pos[i].x && a.pos[i].y == b.pos[i].y && a.pos[i].z == b.pos[i].z &&
                a.quat[i].w == b.quat[i].w && a.quat[i].x == b.quat[i].x;
     REQUIRE(same);
-    double const e0 = fused.fire_state().energy;
-    REQUIRE(e0 > 0);
-    REQUIRE(split.fire_state().energy == Approx(e0).epsilon(1e-13));
-    fused.run_steps(2000);
-    split.run_steps(2000);
+    auto const fa = fused.fire_state(), fb = split.fire_state();
+    REQUIRE(fa.energy > 0);
+    REQUIRE(fb.energy == Approx(fa.energy).epsilon(1e-13));
+    REQUIRE(fb.power == Approx(fa.power).epsilon(1e-12).margin(1e-12 * fa.energy));
+    REQUIRE(fb.max_force2 == fa.max_force2); // a maximum does not depend on the order
+    REQUIRE(fb.dt == Approx(fa.dt).epsilon(1e-13));
+    REQUIRE(fb.mix_f == Approx(fa.mix_f).epsilon(1e-12).margin(1e-300));
+    fused.run_steps(10);
+    split.run_steps(10);
     a = fused.packing();
     b = split.packing();
     double dmax = 0;
     for (std::size_t i = 0; i < a.pos.size(); ++i)
         dmax = std::max(dmax, norm(a.pos[i] - b.pos[i]));
-    double const e1 = fused.fire_state().energy, e2 = split.fire_state().energy;
-    INFO("after 2001 steps: max |dr| " << dmax << ", E " << e1 << " / " << e2 << " (start " << e0 << "), rebuilds "
-                                       << fused.rebuilds() << " / " << split.rebuilds());
-    REQUIRE(e1 < 0.5 * e0); // the relaxation went somewhere
-    REQUIRE(dmax < 1e-8);
-    REQUIRE(e2 == Approx(e1).epsilon(1e-8));
+    INFO("after 11 steps: max |dr| " << dmax << ", E " << fused.fire_state().energy << " / "
+                                     << split.fire_state().energy);
+    REQUIRE(dmax < 1e-10);
+    REQUIRE(split.fire_state().energy == Approx(fused.fire_state().energy).epsilon(1e-10));
 }

@@ -73,40 +73,46 @@ TEST_CASE("same seed, same threads: bit-identical packing", "[minimize][determin
     REQUIRE(same);
 }
 
-TEST_CASE("rods in cell order: a run restored from a checkpoint continues bit for bit", "[minimize][determinism]")
+TEST_CASE("a run restored from a checkpoint continues bit for bit, rods as given or in cell order",
+          "[minimize][determinism]")
 {
     // Large packings keep their rods in cell order on the device, re-sorted at every check
     // boundary; the order must be a function of the positions alone, or a resumed run (which
-    // sorts on restore) would part from the uninterrupted one. Forced on for this small scene.
+    // sorts on restore) would part from the uninterrupted one. Forced on for this small scene,
+    // and off. On CUDA this also needs the restored axes computed on the device (nvcc's FMAs).
     using M = minimize::Minimizer<TestBackend>;
-    minimize::MinimizeParams<double> prm;
-    prm.max_steps = 2000;
-    Packing<double> saved_packing;
-    minimize::ResumeState<double> saved;
-    bool have = false;
-    M a(make_test_backend(), small_scene(0.65, 9), prm);
-    a.set_rod_order(M::RodOrder::cell_sorted);
-    REQUIRE(a.cell_sorted_layout());
-    a.minimize({}, [&](M& m) {
-        if (have)
-            return;
-        saved_packing = m.packing();
-        saved = m.resume_state();
-        have = true;
-    });
-    REQUIRE(have);
-    REQUIRE(saved.fire.step == prm.check_interval);
-    M b(make_test_backend(), saved_packing, prm);
-    b.set_rod_order(M::RodOrder::cell_sorted);
-    b.restore(saved_packing, saved);
-    b.minimize();
-    auto const pa = a.packing(), pb = b.packing();
-    REQUIRE(a.fire_state().step == b.fire_state().step);
-    bool same = true;
-    for (std::size_t i = 0; i < pa.size(); ++i)
-        same = same && pa.pos[i].x == pb.pos[i].x && pa.pos[i].y == pb.pos[i].y && pa.pos[i].z == pb.pos[i].z &&
-               pa.quat[i].w == pb.quat[i].w && pa.quat[i].x == pb.quat[i].x && pa.vel[i].x == pb.vel[i].x;
-    REQUIRE(same);
+    for (auto const order : {M::RodOrder::as_given, M::RodOrder::cell_sorted})
+    {
+        minimize::MinimizeParams<double> prm;
+        prm.max_steps = 2000;
+        Packing<double> saved_packing;
+        minimize::ResumeState<double> saved;
+        bool have = false;
+        M a(make_test_backend(), small_scene(0.65, 9), prm);
+        a.set_rod_order(order);
+        REQUIRE(a.cell_sorted_layout() == (order == M::RodOrder::cell_sorted));
+        a.minimize({}, [&](M& m) {
+            if (have)
+                return;
+            saved_packing = m.packing();
+            saved = m.resume_state();
+            have = true;
+        });
+        REQUIRE(have);
+        REQUIRE(saved.fire.step == prm.check_interval);
+        M b(make_test_backend(), saved_packing, prm);
+        b.set_rod_order(order);
+        b.restore(saved_packing, saved);
+        b.minimize();
+        auto const pa = a.packing(), pb = b.packing();
+        INFO("cell order " << (order == M::RodOrder::cell_sorted));
+        REQUIRE(a.fire_state().step == b.fire_state().step);
+        bool same = true;
+        for (std::size_t i = 0; i < pa.size(); ++i)
+            same = same && pa.pos[i].x == pb.pos[i].x && pa.pos[i].y == pb.pos[i].y && pa.pos[i].z == pb.pos[i].z &&
+                   pa.quat[i].w == pb.quat[i].w && pa.quat[i].x == pb.quat[i].x && pa.vel[i].x == pb.vel[i].x;
+        REQUIRE(same);
+    }
 }
 
 TEST_CASE("rods in cell order: the same packing, forces and contacts in the caller's order", "[minimize]")

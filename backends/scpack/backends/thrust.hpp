@@ -535,8 +535,9 @@ class Thrust
         transform_reduce_then(n, g, init, op, out, then);
     }
 
-    // Fuse the force pass into the reduction and decision kernel (CUDA; default on; off for
-    // comparison; needs fused reductions).
+    // Fuse the force pass into the reduction and decision kernel (CUDA; needs fused
+    // reductions). Off by default: on an H100 it gained 0.5% at N 6144 (benchmarks/RESULTS.md),
+    // and it sums the step in another order than the default.
     void set_fuse_forces(bool on)
     {
 #if SCPACK_THRUST_CUDA
@@ -703,7 +704,7 @@ class Thrust
         std::size_t partial_bytes = 0;
         void* ticket = nullptr; // unsigned, for the one-kernel reductions
         std::size_t ticket_bytes = 0;
-        bool fuse_forces = true;
+        bool fuse_forces = false;
         bool thrust_for_each = false;
         long long resident = 0; // threads the GPU holds at once (SMs x threads per SM)
         std::uint64_t graph_generation = ~std::uint64_t(0);

@@ -505,7 +505,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
             SCPACK_REQUIRE(p.diam[i] > 0 && p.length[i] >= 0, "scpack::Minimizer: rod diameters must be > 0 and lengths >= 0");
             pos[i] = canonicalise ? box_.wrap(p.pos[i]) : p.pos[i];
             quat[i] = canonicalise ? normalized(p.quat[i]) : p.quat[i];
-            axis[i] = body_axis(quat[i]);
+            axis[i] = body_axis(quat[i]); // only to canonicalise L: the device computes its own
             half[i] = Real(0.5) * p.length[i];
             auto const in = geometry::sc_inertia(double(prm_.mass), double(p.diam[i]), double(p.length[i]));
             inv_i[i] = Real(1.0 / in.perpendicular);
@@ -533,7 +533,8 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         }
         be_.upload(pos, pos_);
         be_.upload(quat, quat_);
-        be_.upload(axis, axis_);
+        be_.resize(axis_, n);
+        be_.for_each(n, kernels::AxesOfQuats<Real>{be_.data(quat_), be_.data(axis_)}); // device arithmetic
         be_.upload(vel, vel_);
         be_.upload(L, angmom_);
         be_.upload(half, half_len_);
@@ -543,7 +544,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         be_.resize(torque_, n);
         be_.resize(energy_, n);
         be_.upload(pos, ref_pos_);
-        be_.upload(axis, ref_axis_);
+        be_.copy(axis_, ref_axis_);
         be_.resize(fire_, 1);
         be_.resize(sums_, 1);
         be_.resize(tally_, 1);
