@@ -4,7 +4,9 @@
 #   bash benchmarks/gpu_session.sh [tests] [profile] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
 #   suites: see benchmarks/run_all.py. REBUILD=0 reuses an existing build-gpu; DEADLINE=S
 #   gives a study without a budget the time left of S seconds from the start; SKIP="a.jsonl ..."
-#   continues a study, skipping the runs those files hold.
+#   continues a study, skipping the runs those files hold. TARGETS="a b" builds only those
+#   targets (e.g. "scpack_tests_cuda bench_fire_cuda" with the step tests-cuda: the GPU suite
+#   alone, when little device time is left; CI runs the CPU ones).
 set -uo pipefail
 OUT=${OUT:-/tmp/out}; mkdir -p "$OUT"
 T0=$(date +%s)
@@ -14,11 +16,12 @@ nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | 
 if [ ! -x build-gpu/benchmarks/bench_fire_cuda ] || [ "${REBUILD:-1}" = 1 ]; then
   cmake -S . -B build-gpu -DCMAKE_BUILD_TYPE=Release -DSCPACK_ENABLE_TESTS=ON -DSCPACK_ENABLE_BENCHMARKS=ON \
     -DSCPACK_ENABLE_THRUST_OMP=ON -DSCPACK_ENABLE_CUDA=ON > "$OUT/configure.log" 2>&1 || { tail -30 "$OUT/configure.log"; exit 1; }
-  cmake --build build-gpu -j16 > "$OUT/build.log" 2>&1 || { grep -E "error" "$OUT/build.log" | head -30; exit 1; }
+  cmake --build build-gpu -j16 ${TARGETS:+--target $TARGETS} > "$OUT/build.log" 2>&1 || { grep -E "error" "$OUT/build.log" | head -30; exit 1; }
 fi
 for s in "$@"; do
   case $s in
     tests) echo "build done at $(( $(date +%s) - T0 )) s"; (cd build-gpu && OMP_NUM_THREADS=16 ctest --output-on-failure -j4 > "$OUT/ctest.log" 2>&1; tail -25 "$OUT/ctest.log");;
+    tests-cuda) echo "build done at $(( $(date +%s) - T0 )) s"; (cd build-gpu && ctest -R '^cuda$' --output-on-failure > "$OUT/ctest.log" 2>&1; tail -25 "$OUT/ctest.log");;
     profile) # per-kernel GPU times (Nsight Compute, clocks left alone) of ~20 steps after 1000
       for sc in "6144 10 0.40" "6144 20 0.24"; do
         f="$OUT/ncu_$(echo $sc | tr ' ' '_').csv"
