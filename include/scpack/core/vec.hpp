@@ -83,11 +83,19 @@ template <class Real> SCPACK_INLINE Quat<Real> normalized(Quat<Real> q)
     return {q.w * inv, q.x * inv, q.y * inv, q.z * inv};
 }
 
-// Body axis: the rod's axis is the body-frame z axis, u = q e_z q*.
+// a * b + c rounded once, on the host and on the device alike (explicit, so no compiler's
+// choice of contraction can make the two differ).
+SCPACK_INLINE double fused_multiply_add(double a, double b, double c) { return ::fma(a, b, c); }
+SCPACK_INLINE float fused_multiply_add(float a, float b, float c) { return ::fmaf(a, b, c); }
+
+// Body axis: the rod's axis is the body-frame z axis, u = q e_z q*. Written with explicit
+// FMAs: the axis is stored state, recomputed from q wherever q comes from (a step on the
+// device, a checkpoint read on the host), and a resumed run continues bit for bit only if
+// every such place gives the same bits; nvcc otherwise contracts `x*z + w*y` as it likes.
 template <class Real> SCPACK_INLINE Vec3<Real> body_axis(Quat<Real> q)
 {
-    return {Real(2) * (q.x * q.z + q.w * q.y), Real(2) * (q.y * q.z - q.w * q.x),
-            Real(1) - Real(2) * (q.x * q.x + q.y * q.y)};
+    return {Real(2) * fused_multiply_add(q.x, q.z, q.w * q.y), Real(2) * fused_multiply_add(q.y, q.z, -(q.w * q.x)),
+            Real(1) - Real(2) * fused_multiply_add(q.x, q.x, q.y * q.y)};
 }
 
 // Rotate v by q (lab = q v q*).
