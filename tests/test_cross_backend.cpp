@@ -11,6 +11,7 @@
 #include "scpack/scpack.hpp"
 
 using namespace scpack;
+using test_harness::bit_identical;
 using test_harness::random_scene;
 
 TEST_CASE("forces, torques and energy agree with the OpenMP backend to round-off", "[cross-backend]")
@@ -90,12 +91,7 @@ TEST_CASE("conditional neighbour launches change nothing: the same trajectory bi
     INFO("rebuilds " << on.rebuilds() << " / " << off.rebuilds());
     REQUIRE(on.rebuilds() > 10);
     REQUIRE(on.rebuilds() == off.rebuilds());
-    auto const a = on.packing(), b = off.packing();
-    bool same = true;
-    for (std::size_t i = 0; i < a.pos.size(); ++i)
-        same = same && a.pos[i].x == b.pos[i].x && a.pos[i].y == b.pos[i].y && a.pos[i].z == b.pos[i].z &&
-               a.quat[i].w == b.quat[i].w && a.quat[i].x == b.quat[i].x;
-    REQUIRE(same);
+    REQUIRE(bit_identical(on.packing(), off.packing()));
     REQUIRE(on.fire_state().energy == off.fire_state().energy);
 }
 
@@ -118,12 +114,7 @@ TEST_CASE("forces, reductions and FIRE decision in one kernel: the step of separ
     minimize::Minimizer<TestBackend> fused(be_fused, p, prm), split(be_split, p, prm);
     fused.run_steps(1);
     split.run_steps(1);
-    auto a = fused.packing(), b = split.packing();
-    bool same = true;
-    for (std::size_t i = 0; i < a.pos.size(); ++i)
-        same = same && a.pos[i].x == b.pos[i].x && a.pos[i].y == b.pos[i].y && a.pos[i].z == b.pos[i].z &&
-               a.quat[i].w == b.quat[i].w && a.quat[i].x == b.quat[i].x;
-    REQUIRE(same);
+    REQUIRE(bit_identical(fused.packing(), split.packing()));
     auto const fa = fused.fire_state(), fb = split.fire_state();
     REQUIRE(fa.energy > 0);
     REQUIRE(fb.energy == Approx(fa.energy).epsilon(1e-13));
@@ -133,8 +124,7 @@ TEST_CASE("forces, reductions and FIRE decision in one kernel: the step of separ
     REQUIRE(fb.mix_f == Approx(fa.mix_f).epsilon(1e-12).margin(1e-300));
     fused.run_steps(10);
     split.run_steps(10);
-    a = fused.packing();
-    b = split.packing();
+    auto const a = fused.packing(), b = split.packing();
     double dmax = 0;
     for (std::size_t i = 0; i < a.pos.size(); ++i)
         dmax = std::max(dmax, norm(a.pos[i] - b.pos[i]));

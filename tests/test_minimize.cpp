@@ -2,6 +2,7 @@
 // determinism. Scenes are the smallest that show the behaviour.
 #include "catch_compat.hpp"
 
+#include "harness/scenes.hpp"
 #include "harness/test_backend.hpp"
 #include "scpack/scpack.hpp"
 
@@ -63,14 +64,7 @@ TEST_CASE("same seed, same threads: bit-identical packing", "[minimize][determin
         m.minimize();
         return m.packing();
     };
-    auto const a = run(), b = run();
-    REQUIRE(a.size() == b.size());
-    bool same = true;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        same = same && a.pos[i].x == b.pos[i].x && a.pos[i].y == b.pos[i].y && a.pos[i].z == b.pos[i].z &&
-               a.quat[i].w == b.quat[i].w && a.quat[i].x == b.quat[i].x && a.quat[i].y == b.quat[i].y &&
-               a.quat[i].z == b.quat[i].z;
-    REQUIRE(same);
+    REQUIRE(test_harness::bit_identical(run(), run()));
 }
 
 TEST_CASE("a run restored from a checkpoint continues bit for bit, rods as given or in cell order",
@@ -104,14 +98,9 @@ TEST_CASE("a run restored from a checkpoint continues bit for bit, rods as given
         b.set_rod_order(order);
         b.restore(saved_packing, saved);
         b.minimize();
-        auto const pa = a.packing(), pb = b.packing();
         INFO("cell order " << (order == M::RodOrder::cell_sorted));
         REQUIRE(a.fire_state().step == b.fire_state().step);
-        bool same = true;
-        for (std::size_t i = 0; i < pa.size(); ++i)
-            same = same && pa.pos[i].x == pb.pos[i].x && pa.pos[i].y == pb.pos[i].y && pa.pos[i].z == pb.pos[i].z &&
-                   pa.quat[i].w == pb.quat[i].w && pa.quat[i].x == pb.quat[i].x && pa.vel[i].x == pb.vel[i].x;
-        REQUIRE(same);
+        REQUIRE(test_harness::bit_identical(a.packing(), b.packing()));
     }
 }
 
@@ -125,12 +114,7 @@ TEST_CASE("rods in cell order: the same packing, forces and contacts in the call
     M given(make_test_backend(), p0, prm), sorted(make_test_backend(), p0, prm);
     given.set_rod_order(M::RodOrder::as_given);
     sorted.set_rod_order(M::RodOrder::cell_sorted);
-    auto const a = given.packing(), b = sorted.packing();
-    bool same = true;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        same = same && a.pos[i].x == b.pos[i].x && a.pos[i].y == b.pos[i].y && a.quat[i].w == b.quat[i].w &&
-               a.diam[i] == b.diam[i];
-    REQUIRE(same);
+    REQUIRE(test_harness::bit_identical(given.packing(), sorted.packing()));
     std::vector<Vec3<double>> fa, ta, fb, tb;
     given.forces(fa, ta);
     sorted.forces(fb, tb);

@@ -172,11 +172,7 @@ TEST_CASE("neighbour list finds every contact: a grid of 5+ cells a side (cell c
     off.run_steps(300);
     REQUIRE(on.rebuilds() - r_on == off.rebuilds() - r_off);
     REQUIRE(on.neighbor_entries() == off.neighbor_entries());
-    auto const a = on.packing(), b = off.packing();
-    bool same = true;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        same = same && a.pos[i].x == b.pos[i].x && a.pos[i].y == b.pos[i].y && a.pos[i].z == b.pos[i].z;
-    REQUIRE(same);
+    REQUIRE(test_harness::bit_identical(on.packing(), off.packing()));
 }
 
 TEST_CASE("neighbour list finds every contact: rods in cell order on the device", "[neighbors]")

@@ -1,6 +1,7 @@
 #pragma once
-// Small helpers shared by the tests: a random start, and the brute-force nearest image that
-// the neighbour and pressure tests check the engine against.
+// Small helpers shared by the tests: a random start, the brute-force nearest image that the
+// neighbour and pressure tests check the engine against, and a bit-for-bit comparison of two
+// packings.
 #include <cstdint>
 
 #include "scpack/init/random_packing.hpp"
@@ -8,6 +9,32 @@
 
 namespace test_harness
 {
+
+// Whether two packings hold the same rods bit for bit: positions, orientations, velocities,
+// angular momenta and shapes (for runs that must be one trajectory: same seed, resumed,
+// another launch of the same kernels).
+inline bool bit_identical(scpack::Packing<double> const& a, scpack::Packing<double> const& b)
+{
+    auto same3 = [](scpack::Vec3<double> const& u, scpack::Vec3<double> const& v) {
+        return u.x == v.x && u.y == v.y && u.z == v.z;
+    };
+    if (a.size() != b.size() || a.vel.size() != b.vel.size() || a.angmom.size() != b.angmom.size())
+        return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        scpack::Quat<double> const p = a.quat[i], q = b.quat[i];
+        if (!same3(a.pos[i], b.pos[i]) || p.w != q.w || p.x != q.x || p.y != q.y || p.z != q.z ||
+            a.diam[i] != b.diam[i] || a.length[i] != b.length[i])
+            return false;
+    }
+    for (std::size_t i = 0; i < a.vel.size(); ++i)
+        if (!same3(a.vel[i], b.vel[i]))
+            return false;
+    for (std::size_t i = 0; i < a.angmom.size(); ++i)
+        if (!same3(a.angmom[i], b.angmom[i]))
+            return false;
+    return true;
+}
 
 inline scpack::Packing<double> random_scene(int n, double alpha, double phi, std::uint64_t seed)
 {

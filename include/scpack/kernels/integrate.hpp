@@ -4,7 +4,6 @@
 //          rotation, wrap into the box, flag a neighbour rebuild if the rod moved > skin/2.
 //   Kick:  the second half kick (fused into the force kernel unless damping is on).
 //   StepSumsOf: the per-particle terms of the fused reduction.
-//   AxesOfQuats: the axes of uploaded orientations, computed where Drift computes them.
 
 #include "scpack/box/periodic_box.hpp"
 #include "scpack/core/atomic.hpp"
@@ -65,17 +64,6 @@ template <class Real> struct Kick
         p.vel[i] += (h * inv_mass) * p.force[i];
         p.angmom[i] += h * p.torque[i];
     }
-};
-
-// u = body_axis(q) on the backend, as Drift does it: on CUDA nvcc contracts the products into
-// FMAs, so axes computed on the host differ in the last bits from the device's, and a run
-// restored from a checkpoint (host upload) would part from the uninterrupted one.
-template <class Real> struct AxesOfQuats
-{
-    Quat<Real> const* quat;
-    Vec3<Real>* axis;
-
-    SCPACK_HD void operator()(int i) const { axis[i] = body_axis(quat[i]); }
 };
 
 template <class Real> struct StepSumsOf

@@ -4,9 +4,9 @@
 //
 // One step is a fixed sequence of backend launches with no host decision in it:
 //   Drift -> BinRods -> SortCells -> BuildVerlet -> PairForces(+kick) -> reduce, then Decide
-// (on CUDA the last three are one kernel unless damping is on: for_each_grouped_reduce_then)
 // (the three neighbour kernels return at once unless a rebuild is flagged on the device; they
-// go through run_if, which the CUDA backend can turn into a conditional graph node).
+// go through run_if, which the CUDA backend can turn into a conditional graph node; the last
+// three go through for_each_grouped_reduce_then, which it can make one kernel).
 // The host looks at the device state once per `check_interval` steps: that is when overflow
 // flags are handled (restore the batch's snapshot, grow, repeat) and convergence is judged.
 //
@@ -505,7 +505,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
             SCPACK_REQUIRE(p.diam[i] > 0 && p.length[i] >= 0, "scpack::Minimizer: rod diameters must be > 0 and lengths >= 0");
             pos[i] = canonicalise ? box_.wrap(p.pos[i]) : p.pos[i];
             quat[i] = canonicalise ? normalized(p.quat[i]) : p.quat[i];
-            axis[i] = body_axis(quat[i]); // only to canonicalise L: the device computes its own
+            axis[i] = body_axis(quat[i]);
             half[i] = Real(0.5) * p.length[i];
             auto const in = geometry::sc_inertia(double(prm_.mass), double(p.diam[i]), double(p.length[i]));
             inv_i[i] = Real(1.0 / in.perpendicular);
@@ -533,8 +533,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         }
         be_.upload(pos, pos_);
         be_.upload(quat, quat_);
-        be_.resize(axis_, n);
-        be_.for_each(n, kernels::AxesOfQuats<Real>{be_.data(quat_), be_.data(axis_)}); // device arithmetic
+        be_.upload(axis, axis_); // body_axis gives the device's bits on the host (explicit FMAs)
         be_.upload(vel, vel_);
         be_.upload(L, angmom_);
         be_.upload(half, half_len_);
@@ -544,7 +543,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         be_.resize(torque_, n);
         be_.resize(energy_, n);
         be_.upload(pos, ref_pos_);
-        be_.copy(axis_, ref_axis_);
+        be_.upload(axis, ref_axis_);
         be_.resize(fire_, 1);
         be_.resize(sums_, 1);
         be_.resize(tally_, 1);
@@ -760,7 +759,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
             be_.for_each(n_, kernels::Kick<Real>{view(), be_.data(fire_), Real(1) / prm_.mass});
             be_.transform_reduce_then(n_, terms, StepSums<Real>{}, CombineStepSums<Real>{}, be_.data(sums_), decide);
         }
-        else // forces, kick, reductions and decision: one kernel on CUDA
+        else // forces with the kick, then reductions and decision (one kernel if the backend fuses)
             be_.for_each_grouped_reduce_then(n_, pair_forces_pass<false, true>(), terms, StepSums<Real>{},
                                              CombineStepSums<Real>{}, be_.data(sums_), decide);
     }
