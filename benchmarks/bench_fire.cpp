@@ -11,7 +11,8 @@
 // ffuse=0|1 (CUDA: the force pass in that kernel too), tfe=0|1 (CUDA: for_each through
 // Thrust's for_each_n instead of one thread per index),
 // cond=0|1 (CUDA: neighbour rebuild kernels in a conditional graph node), cull=0|1 (skip
-// stencil cells that cannot hold a neighbour), sort=0|1 (rods in cell order on the device;
+// stencil cells that cannot hold a neighbour), tip=0|1 (reject a neighbour candidate by its
+// centre's distance from the backbone before the exact distance), sort=0|1 (rods in cell order on the device;
 // default automatic, from 32768 rods).
 // Prints one JSON object per run (collected by benchmarks/run_all.py and study.py).
 #include <chrono>
@@ -97,6 +98,7 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
     auto const t_setup = clock::now();
     minimize::Minimizer<Backend, Real, Policy> m(be, packing, prm);
     m.set_cell_culling(o.num("cull", 1) != 0);
+    m.set_tip_prefilter(o.num("tip", 1) != 0);
     if (o.kv.count("sort")) // default: automatic (cell order from Minimizer::kSortMinRods rods)
         m.set_rod_order(o.num("sort", 0) != 0 ? decltype(m)::RodOrder::cell_sorted : decltype(m)::RodOrder::as_given);
     char const* prec = sizeof(Real) == 4 ? "float" : "double";
@@ -115,12 +117,12 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
         auto const c = m.contacts();
         std::printf("{\"mode\":\"steps\",\"backend\":\"%s\",\"device\":\"%s\",\"threads\":%d,\"group\":%d,"
                     "\"precision\":\"%s\",\"n\":%d,\"alpha\":%g,\"phi\":%g,\"box\":%g,\"grid\":%d,\"steps\":%lld,"
-                    "\"lanes\":%d,\"fuse\":%d,\"ffuse\":%d,\"tfe\":%d,\"cond\":%d,\"cull\":%d,\"sorted\":%d,\"skin\":%g,\"seconds\":%.6g,\"steps_per_s\":%.6g,\"us_per_step\":%.4g,\"pair_evals_per_s\":%.6g,"
+                    "\"lanes\":%d,\"fuse\":%d,\"ffuse\":%d,\"tfe\":%d,\"cond\":%d,\"cull\":%d,\"tip\":%d,\"sorted\":%d,\"skin\":%g,\"seconds\":%.6g,\"steps_per_s\":%.6g,\"us_per_step\":%.4g,\"pair_evals_per_s\":%.6g,"
                     "\"list_entries\":%lld,\"contacts\":%zu,\"rebuilds\":%lld,\"rebuilds_timed\":%lld,"
                     "\"e_per_n\":%.6e,\"max_force\":%.3e,\"device_gb\":%.3f}\n",
                     Backend::name().c_str(), be.device().c_str(), be.threads(), group, prec, spec.n, spec.alpha,
                     spec.phi, double(m.box().edge), m.grid().n[0], timed, int(o.num("lanes", 0)), int(o.num("fuse", 1)),
-                    int(o.num("ffuse", 0)), int(o.num("tfe", 0)), int(o.num("cond", 0)), int(o.num("cull", 1)),
+                    int(o.num("ffuse", 0)), int(o.num("tfe", 0)), int(o.num("cond", 0)), int(o.num("cull", 1)), int(o.num("tip", 1)),
                     int(m.cell_sorted_layout()), double(m.params().skin), secs, double(timed) / secs,
                     secs / double(timed) * 1e6, 0.5 * double(entries + entries1) * double(timed) / secs, entries,
                     c.size(), m.rebuilds(), m.rebuilds() - rebuilds0, double(fs1.energy) / spec.n, std::sqrt(double(fs1.max_force2)), mem);

@@ -112,6 +112,26 @@ double max_backbone_move(Packing<double> const& a, Packing<double> const& b)
     return m;
 }
 
+// A switch that must not change the lists: the same list sizes, the same rebuilds and the
+// same trajectory bit for bit, with and without it (which also covers pairs in the skin
+// shell, which a comparison of contacts cannot see).
+template <class SwitchOff>
+void require_same_run(init::RandomPackingSpec const& s, minimize::MinimizeParams<double> const& prm, long long steps,
+                      SwitchOff switch_off)
+{
+    using M = minimize::Minimizer<TestBackend>;
+    M on(make_test_backend(), init::random_packing(s), prm), off(make_test_backend(), init::random_packing(s), prm);
+    switch_off(off);
+    REQUIRE(on.neighbor_entries() == off.neighbor_entries());
+    long long const r_on = on.rebuilds(), r_off = off.rebuilds(); // off rebuilt once more, when set
+    on.run_steps(steps);
+    off.run_steps(steps);
+    REQUIRE(on.rebuilds() - r_on > 0);
+    REQUIRE(on.rebuilds() - r_on == off.rebuilds() - r_off);
+    REQUIRE(on.neighbor_entries() == off.neighbor_entries());
+    REQUIRE(test_harness::bit_identical(on.packing(), off.packing()));
+}
+
 void run_scene(init::RandomPackingSpec const& spec, long long steps, bool cell_sorted = false)
 {
     Packing<double> const p0 = init::random_packing(spec);
@@ -162,17 +182,55 @@ TEST_CASE("neighbour list finds every contact: a grid of 5+ cells a side (cell c
     REQUIRE(probe.grid().full_stencil());
     run_scene(s, 400);
     // Culling must drop no list entry, also none in the skin shell (which the contact
-    // comparison above cannot see): the same list sizes and the same trajectory bit for bit.
-    using M = minimize::Minimizer<TestBackend>;
-    M on(make_test_backend(), init::random_packing(s), prm), off(make_test_backend(), init::random_packing(s), prm);
-    off.set_cell_culling(false);
-    REQUIRE(on.neighbor_entries() == off.neighbor_entries());
-    long long const r_on = on.rebuilds(), r_off = off.rebuilds(); // off rebuilt once more, when set
-    on.run_steps(300);
-    off.run_steps(300);
-    REQUIRE(on.rebuilds() - r_on == off.rebuilds() - r_off);
-    REQUIRE(on.neighbor_entries() == off.neighbor_entries());
-    REQUIRE(test_harness::bit_identical(on.packing(), off.packing()));
+    // comparison above cannot see).
+    require_same_run(s, prm, 300, [](auto& m) { m.set_cell_culling(false); });
+}
+
+TEST_CASE("the tip prefilter drops no list entry: alpha = 10, the same lists and run bit for bit", "[neighbors]")
+{
+    // BuildVerlet::near rejects j when j's centre is h_j + cut or more from i's backbone.
+    // Long rods are where it rejects most; the contacts must still be the all-pairs ones.
+    init::RandomPackingSpec s;
+    s.n = 400;
+    s.alpha = 10;
+    s.d_small = s.d_large = 1.0; // l = 10: edge ~ 23.7 at phi 0.25, half of it above 11.3
+    s.phi = 0.25;
+    s.seed = 8;
+    minimize::MinimizeParams<double> prm;
+    prm.skin = 0.3;
+    run_scene(s, 60);
+    require_same_run(s, prm, 300, [](auto& m) { m.set_tip_prefilter(false); });
+}
+
+TEST_CASE("the tip prefilter keeps a neighbour whose tip points at the backbone", "[neighbors]")
+{
+    // The bound's tight case: j stands on i's backbone (a T), its lower tip a gap g above i,
+    // so j's centre is h_j + g from i's backbone while the backbones are g apart. Within the
+    // skin (d < g < d + skin) i and j list each other without touching; beyond it they do not.
+    auto entries = [](double gap, bool prefilter)
+    {
+        Packing<double> p;
+        p.box.edge = 20;
+        p.diam = {1, 1};
+        p.length = {6, 8};
+        double const c = std::sqrt(0.5);
+        p.quat = {Quat<double>{c, 0, c, 0}, Quat<double>{c, -c, 0, 0}}; // axes x and y
+        p.pos = {Vec3<double>{10, 10, 10}, Vec3<double>{11, 10 + 4 + gap, 10}};
+        minimize::MinimizeParams<double> prm;
+        prm.skin = 0.3;
+        REQUIRE(body_axis(p.quat[0]).x == Approx(1.0));
+        REQUIRE(body_axis(p.quat[1]).y == Approx(1.0));
+        minimize::Minimizer<TestBackend> m(make_test_backend(), p, prm);
+        m.set_tip_prefilter(prefilter);
+        REQUIRE(m.contacts().empty());
+        return m.neighbor_entries();
+    };
+    for (bool on : {true, false})
+    {
+        INFO("prefilter " << on);
+        CHECK(entries(1 + 0.99 * 0.3, on) == 2);
+        CHECK(entries(1 + 1.01 * 0.3, on) == 0);
+    }
 }
 
 TEST_CASE("neighbour list finds every contact: rods in cell order on the device", "[neighbors]")

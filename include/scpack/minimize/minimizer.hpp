@@ -323,6 +323,15 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         refresh_forces(); // the list as the new setting builds it
     }
 
+    // Reject a candidate by its centre's distance from the rod's backbone before the exact
+    // segment distance (default; BuildVerlet::near). Off only to measure the saving: the lists
+    // are the same either way.
+    void set_tip_prefilter(bool on)
+    {
+        tip_prefilter_ = on;
+        refresh_forces();
+    }
+
     // Continue from a saved state (checkpoint) bit-exactly: the arrays are uploaded as saved
     // (no wrapping, renormalisation or axial projection, which are not idempotent to the last
     // bit), axes are recomputed from the quaternions exactly as the drift kernel does, and
@@ -691,7 +700,8 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
                                                     be_.data(diam_), grid_, be_.data(cell_count_),
                                                     be_.data(cell_slots_), cell_cap_, be_.data(nbr_count_),
                                                     be_.data(nbr_list_), nbr_cap_, prm_.skin, be_.data(ref_pos_),
-                                                    be_.data(ref_axis_), flags, h_max_, d_max_, cull_cells_});
+                                                    be_.data(ref_axis_), flags, h_max_, d_max_, cull_cells_,
+                                                    tip_prefilter_});
     }
 
     template <bool Damped, bool Kick> kernels::PairForces<Real, Damped, Kick> pair_forces_pass()
@@ -825,6 +835,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     std::vector<Real> diam_host_, length_host_;
     Real h_max_ = 0, d_max_ = 0, d_min_ = 1;
     bool cull_cells_ = true;
+    bool tip_prefilter_ = true;
     RodOrder rod_order_ = RodOrder::automatic;
     std::vector<int> order_; // device slot -> caller's rod index; empty: the identity
     DVec<int> reorder_from_;
