@@ -15,6 +15,8 @@ Suites
   gpu-fuse  one-thread-per-index launches against Thrust's for_each_n (tfe=1), and the
             force pass fused into the reduction kernel (ffuse=1), same call
   gpu-scale cost per step against N from 1e4 to 1e6, and rods in cell order against as given
+  gpu-pers  a batch of steps as one persistent kernel (pers=1, where it applies) against the
+            graph of separate launches (the default), same call
   gpu-tip   the neighbour build's tip prefilter (default) against none (tip=0), same call, and
             rods in cell order at N 6144 (sort=1; off there by default)
   scan  time to converge (and z, dz, p) over phi near jamming, to place "near jamming".
@@ -89,7 +91,7 @@ def main():
             f.write(json.dumps(r) + "\n")
         return r
 
-    steps_keys = ["backend", "threads", "n", "alpha", "phi", "group", "lanes", "fuse", "ffuse", "tfe", "cond", "cull", "tip", "sorted", "skin", "steps_per_s", "us_per_step",
+    steps_keys = ["backend", "threads", "n", "alpha", "phi", "group", "lanes", "fuse", "ffuse", "tfe", "cond", "cull", "tip", "pers", "sorted", "skin", "steps_per_s", "us_per_step",
                   "pair_evals_per_s", "list_entries", "rebuilds_timed", "device_gb", "e_per_n"]
     conv_keys = ["backend", "threads", "n", "alpha", "phi", "status", "steps", "seconds",
                  "steps_per_s", "e_per_n", "residual_force", "residual_torque", "z", "dz", "p"]
@@ -152,7 +154,7 @@ def main():
                                              # every stencil cell scanned (no culling)
                                              (6144, 20, 2000, 20000, ["cull=0"]), (100000, 10, 300, 2000, ["cull=0"]),
                                              (1000000, 10, 300, 300, ["cull=0"]),
-                                             # rods as given (the default sorts from 32768 rods);
+                                             # rods as given (the default sorts from 1024 rods);
                                              # a late 1e5 window for cost against N
                                              (100000, 10, 300, 2000, ["sort=0"]), (1000000, 10, 300, 300, ["sort=0"]),
                                              (100000, 10, 3000, 2000, [])):
@@ -174,6 +176,12 @@ def main():
                                                 (1000000, 10, 300, 300, ([], ["sort=0"])),
                                                 (1000000, 10, 1500, 1000, ([],))):
             for extra in variants:
+                go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed, 0, 8] + extra)
+        print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
+    if a.suite == "gpu-pers":
+        for n, alpha, warm, timed in ((6144, 20, 2000, 20000), (6144, 20, 40000, 20000), (6144, 10, 2000, 20000),
+                                      (3072, 20, 2000, 20000), (6144, 40, 2000, 20000), (10000, 10, 2000, 20000)):
+            for extra in (["pers=1"], []):
                 go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed, 0, 8] + extra)
         print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
     if a.suite == "gpu-tip":

@@ -85,6 +85,8 @@ TEST_CASE("conditional neighbour launches change nothing: the same trajectory bi
     auto be_on = make_test_backend(), be_off = make_test_backend();
     be_on.set_conditional_launches(true);
     be_off.set_conditional_launches(false);
+    be_on.set_persistent_steps(false); // graphs on both sides
+    be_off.set_persistent_steps(false);
     minimize::Minimizer<TestBackend> on(be_on, p, prm), off(be_off, p, prm);
     on.run_steps(3000);
     off.run_steps(3000);
@@ -111,6 +113,7 @@ TEST_CASE("forces, reductions and FIRE decision in one kernel: the step of separ
     auto be_fused = make_test_backend(), be_split = make_test_backend();
     be_fused.set_fuse_forces(true);
     be_split.set_fuse_forces(false);
+    be_split.set_persistent_steps(false); // separate launches, not the persistent kernel
     minimize::Minimizer<TestBackend> fused(be_fused, p, prm), split(be_split, p, prm);
     fused.run_steps(1);
     split.run_steps(1);
@@ -132,4 +135,33 @@ TEST_CASE("forces, reductions and FIRE decision in one kernel: the step of separ
                                      << split.fire_state().energy);
     REQUIRE(dmax < 1e-10);
     REQUIRE(split.fire_state().energy == Approx(fused.fire_state().energy).epsilon(1e-10));
+}
+
+TEST_CASE("persistent steps (one kernel for a batch): the trajectory of separate launches, bit for bit",
+          "[cross-backend]")
+{
+    // On CUDA, at this size, a batch of undamped steps runs as one cooperative kernel with
+    // grid-wide syncs between the passes (Thrust::run_program_steps). Each pass walks the
+    // blocks of its own launch, so 3000 steps of an early relaxation (many rebuilds) must give
+    // the graph of separate launches bit for bit. On the OpenMP device system both sides are
+    // the same launches, and this checks the harness only.
+    auto const p = random_scene(1024, 10, 0.4, 9);
+    minimize::MinimizeParams<double> prm;
+    auto be_on = make_test_backend(), be_off = make_test_backend();
+    be_on.set_persistent_steps(true);
+    be_off.set_persistent_steps(false);
+    minimize::Minimizer<TestBackend> on(be_on, p, prm), off(be_off, p, prm);
+    on.run_steps(3000);
+    off.run_steps(3000);
+    INFO("rebuilds " << on.rebuilds() << " / " << off.rebuilds() << ", persistent launches "
+                     << be_on.persistent_launches());
+    if (TestBackend::name() == "cuda")
+    {
+        REQUIRE(be_on.persistent_launches() > 0);
+        REQUIRE(be_off.persistent_launches() == 0);
+    }
+    REQUIRE(on.rebuilds() > 10);
+    REQUIRE(on.rebuilds() == off.rebuilds());
+    REQUIRE(bit_identical(on.packing(), off.packing()));
+    REQUIRE(on.fire_state().energy == off.fire_state().energy);
 }

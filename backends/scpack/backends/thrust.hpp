@@ -91,23 +91,26 @@ template <int G, class F> __global__ void grouped_kernel(long long n, F f)
 // thread 0 stores it, and the last block to finish (threadfence + ticket) combines the block
 // partials in block order, stores the result, resets the ticket and runs `then(0)`.
 // Deterministic: the order of every sum is fixed by the grid and block sizes.
+// `block` of `blocks` is the block's place in the reduction (blockIdx.x of gridDim.x, or a
+// persistent kernel's virtual block).
 template <int Block, class T, class Op, class Then>
 __device__ void combine_blocks_then(T const& block_total, T init, Op const& op, T* out, Then const& then, T* partials,
-                                    unsigned* ticket, typename cub::BlockReduce<T, Block>::TempStorage& temp)
+                                    unsigned* ticket, typename cub::BlockReduce<T, Block>::TempStorage& temp,
+                                    unsigned block, unsigned blocks)
 {
     __shared__ bool last;
     if (threadIdx.x == 0)
     {
-        partials[blockIdx.x] = block_total;
+        partials[block] = block_total;
         __threadfence();
-        last = atomicAdd(ticket, 1u) == gridDim.x - 1;
+        last = atomicAdd(ticket, 1u) == blocks - 1;
     }
     __syncthreads();
     if (!last)
         return;
     __threadfence();
     T all = init;
-    for (unsigned b = threadIdx.x; b < gridDim.x; b += Block)
+    for (unsigned b = threadIdx.x; b < blocks; b += Block)
         all = op(all, partials[b]); // written by other blocks before their fence and ticket
     __syncthreads();
     T const total = cub::BlockReduce<T, Block>(temp).Reduce(all, op);
@@ -117,6 +120,20 @@ __device__ void combine_blocks_then(T const& block_total, T init, Op const& op, 
         *ticket = 0;
         then(0);
     }
+}
+
+// The total of f over chunk `block` of [0, n): each thread its strided share in index order,
+// then cub::BlockReduce (a fixed order for a fixed block size); thread 0 holds it.
+template <int Block, class T, class F, class Op>
+__device__ T chunk_total(F const& f, long long n, long long chunk, unsigned block, T init, Op const& op,
+                         typename cub::BlockReduce<T, Block>::TempStorage& temp)
+{
+    long long const lo = static_cast<long long>(block) * chunk;
+    long long const hi = lo + chunk < n ? lo + chunk : n;
+    T acc = init;
+    for (long long i = lo + threadIdx.x; i < hi; i += Block)
+        acc = op(acc, f(int(i)));
+    return cub::BlockReduce<T, Block>(temp).Reduce(acc, op);
 }
 
 // transform_reduce_then in one kernel: every block reduces a contiguous chunk (each thread its
@@ -129,13 +146,8 @@ __global__ void reduce_then_kernel(long long n, long long chunk, F f, T init, Op
 {
     using Reduce = cub::BlockReduce<T, Block>;
     __shared__ typename Reduce::TempStorage temp;
-    long long const lo = static_cast<long long>(blockIdx.x) * chunk;
-    long long const hi = lo + chunk < n ? lo + chunk : n;
-    T acc = init;
-    for (long long i = lo + threadIdx.x; i < hi; i += Block)
-        acc = op(acc, f(int(i)));
-    T const block_total = Reduce(temp).Reduce(acc, op);
-    combine_blocks_then<Block>(block_total, init, op, out, then, partials, ticket, temp);
+    T const block_total = chunk_total<Block>(f, n, chunk, blockIdx.x, init, op, temp);
+    combine_blocks_then<Block>(block_total, init, op, out, then, partials, ticket, temp, blockIdx.x, gridDim.x);
 }
 
 // for_each_grouped_reduce_then in one kernel: the grouped kernel, then the thread that
@@ -160,7 +172,7 @@ __global__ void grouped_reduce_then_kernel(long long n, F f, Gf g, T init, Op op
         mine = g(int(i));
     }
     T const block_total = Reduce(temp).Reduce(mine, op);
-    combine_blocks_then<Block>(block_total, init, op, out, then, partials, ticket, temp);
+    combine_blocks_then<Block>(block_total, init, op, out, then, partials, ticket, temp, blockIdx.x, gridDim.x);
 }
 
 // One thread per index (for_each on CUDA). Thrust's for_each_n gives each thread two indices
@@ -176,6 +188,7 @@ inline constexpr int kForEachBlock = 128;
 // Threads per block of the grouped and tiled launches, and the blocks for n indices of g
 // threads each.
 inline constexpr int kBlock = 256;
+inline constexpr int kReduceBlock = 256; // threads per block of the one-kernel reductions
 inline unsigned blocks_for(std::size_t n, int g)
 {
     long long const threads = static_cast<long long>(n) * g;
@@ -230,6 +243,70 @@ template <int G, class F> __global__ void tiled_kernel(long long n, F f)
         return;
     f(int(i), CudaTile<G>{t});
 }
+// Many steps of a StepProgram (minimize/step_program.hpp) in one cooperative kernel: the
+// passes of a step are separated by grid-wide syncs instead of kernel boundaries, so a step
+// costs 3 syncs (6 with a rebuild) instead of 6 graph nodes. Every pass walks the virtual
+// blocks its own launch would have (grid-stride over blocks of Block threads), so each index
+// sees the same lanes, and the reduction the same chunks and combine order, as in the
+// separate launches: the same arithmetic in the same order.
+template <int G, int L, int Block, class P>
+__global__ void __launch_bounds__(Block) program_steps_kernel(int count, P p, typename P::Sum* partials,
+                                                                unsigned* ticket, long long chunk, unsigned reduce_blocks)
+{
+    namespace cg = cooperative_groups;
+    using T = typename P::Sum;
+    using Reduce = cub::BlockReduce<T, Block>;
+    __shared__ typename Reduce::TempStorage temp;
+    cg::grid_group grid = cg::this_grid();
+    auto const tile = cg::tiled_partition<L>(cg::this_thread_block());
+    long long const n = static_cast<long long>(p.n);
+    long long const slots = static_cast<long long>(p.slots);
+    long long const stride = static_cast<long long>(gridDim.x) * Block;
+    long long const force_blocks = (n * G + Block - 1) / Block, build_blocks = (n * L + Block - 1) / Block;
+    for (int s = 0; s < count; ++s)
+    {
+        for (long long i = static_cast<long long>(blockIdx.x) * Block + threadIdx.x; i < n; i += stride)
+            p.drift(int(i));
+        grid.sync();
+        // read after the sync, and no one clears it before the decision: one branch for all
+        if (*static_cast<int const volatile*>(p.flag) & p.mask)
+        {
+            for (long long i = static_cast<long long>(blockIdx.x) * Block + threadIdx.x; i < n; i += stride)
+                p.bin(int(i));
+            grid.sync();
+            for (long long t = static_cast<long long>(blockIdx.x) * Block + threadIdx.x; t < slots; t += stride)
+                p.sort(int(t));
+            grid.sync();
+            for (long long b = blockIdx.x; b < build_blocks; b += gridDim.x)
+            {
+                long long const i = (b * Block + threadIdx.x) / L;
+                if (i < n)
+                    p.build(int(i), CudaTile<L>{tile});
+            }
+            grid.sync();
+        }
+        for (long long b = blockIdx.x; b < force_blocks; b += gridDim.x)
+        {
+            long long const tid = b * Block + threadIdx.x;
+            long long const i = tid / G;
+            int const lane = int(tid % G);
+            bool const active = i < n;
+            auto const part = tile_total<G>(p.forces, i, lane, active);
+            if (active && lane == 0)
+                p.forces.finish(int(i), part);
+        }
+        grid.sync();
+        for (unsigned b = blockIdx.x; b < reduce_blocks; b += gridDim.x)
+        {
+            T const block_total = chunk_total<Block>(p.terms, n, chunk, b, p.init, p.op, temp);
+            combine_blocks_then<Block>(block_total, p.init, p.op, p.out, p.then, partials, ticket, temp, b,
+                                       reduce_blocks);
+            __syncthreads(); // temp is reused by the next chunk
+        }
+        grid.sync();
+    }
+}
+
 #if CUDART_VERSION >= 13000
 // The condition of a graph's IF node, from a device flag word (one thread).
 __global__ inline void set_condition_kernel(cudaGraphConditionalHandle handle, int const* flag, int mask)
@@ -413,11 +490,7 @@ class Thrust
             for_each(n, f); // one thread per index (for comparison)
             return;
         }
-        int g = lanes_hint < 4 ? 4 : (lanes_hint > 32 ? 32 : lanes_hint);
-        while (g < 32 && static_cast<long long>(n) * g < res_->resident_threads())
-            g *= 2;
-        if (res_->tile_lanes > 1)
-            g = res_->tile_lanes;
+        int const g = tile_width(n, lanes_hint);
         unsigned const blocks = detail::blocks_for(n, g);
         detail::with_width(g, [&](auto width) {
             detail::tiled_kernel<decltype(width)::value><<<blocks, detail::kBlock, 0, res_->stream>>>((long long)n, f);
@@ -480,7 +553,7 @@ class Thrust
     void transform_reduce_then(std::size_t n, F const& f, T init, Op const& op, T* out, Then const& then) const
     {
 #if SCPACK_THRUST_CUDA
-        constexpr int block = 256;
+        constexpr int block = detail::kReduceBlock;
         if (!res_->fuse_reductions)
         {
             transform_reduce_into(n, f, init, op, out);
@@ -488,11 +561,7 @@ class Thrust
             return;
         }
         long long const m = static_cast<long long>(n);
-        // about two blocks per SM, each a whole number of block-widths of indices
-        long long const max_blocks = std::max(1LL, res_->resident_threads() / 1024);
-        long long chunk = ((m + max_blocks - 1) / max_blocks + block - 1) / block * block;
-        chunk = chunk < block ? block : chunk;
-        unsigned const blocks = unsigned(m > 0 ? (m + chunk - 1) / chunk : 1);
+        auto const [chunk, blocks] = reduce_layout(n);
         std::size_t const bytes = std::size_t(blocks) * sizeof(T);
         res_->reserve(res_->partials, res_->partial_bytes, bytes);
         detail::reduce_then_kernel<block><<<blocks, block, 0, res_->stream>>>(
@@ -685,7 +754,104 @@ class Thrust
 #endif
     }
 
+    // `count` steps of a StepProgram (minimize/step_program.hpp). On CUDA, with persistent
+    // steps on, one cooperative kernel runs them all (detail::program_steps_kernel) where it
+    // computes what the launches would: the default launch shapes (force groups of 8, fused
+    // reductions, the force pass not fused) and a neighbour build of 32 lanes, i.e. up to
+    // ~8400 rods on an H100, where a step's cost is its launches. Otherwise run_steps(step).
+    using runs_step_programs = void; // see minimize/step_program.hpp
+    template <class P, class Step>
+    void run_program_steps(int count, std::uint64_t generation, P const& program, Step const& step) const
+    {
+#if SCPACK_THRUST_CUDA
+        if (count > 0 && launch_program_steps(count, program))
+            return;
+#endif
+        run_steps(count, generation, step);
+    }
+
+    // Persistent kernels launched so far (0 off CUDA): tells tests and benchmarks which path ran.
+    long long persistent_launches() const
+    {
+#if SCPACK_THRUST_CUDA
+        return res_->persistent_launches;
+#else
+        return 0;
+#endif
+    }
+
+    // Run program steps in one persistent kernel where it applies (CUDA; default off).
+    void set_persistent_steps(bool on)
+    {
+#if SCPACK_THRUST_CUDA
+        res_->persistent = on;
+#else
+        (void)on;
+#endif
+    }
+
   private:
+#if SCPACK_THRUST_CUDA
+    // Lanes per index of a tiled launch: the hint (4..32) raised until the launch fills the GPU,
+    // unless set_tile_lanes fixed it.
+    int tile_width(std::size_t n, int lanes_hint) const
+    {
+        int g = lanes_hint < 4 ? 4 : (lanes_hint > 32 ? 32 : lanes_hint);
+        while (g < 32 && static_cast<long long>(n) * g < res_->resident_threads())
+            g *= 2;
+        if (res_->tile_lanes > 1)
+            g = res_->tile_lanes;
+        return g;
+    }
+
+    // The one-kernel reduction's chunks: about two blocks per SM, each a whole number of
+    // block-widths (kReduceBlock) of indices.
+    std::pair<long long, unsigned> reduce_layout(std::size_t n) const
+    {
+        constexpr long long block = detail::kReduceBlock;
+        long long const m = static_cast<long long>(n);
+        long long const max_blocks = std::max(1LL, res_->resident_threads() / 1024);
+        long long chunk = ((m + max_blocks - 1) / max_blocks + block - 1) / block * block;
+        chunk = chunk < block ? block : chunk;
+        return {chunk, unsigned(m > 0 ? (m + chunk - 1) / chunk : 1)};
+    }
+
+    // The persistent kernel for `count` steps, if it applies and the GPU can hold its grid.
+    template <class P> bool launch_program_steps(int count, P const& program) const
+    {
+        constexpr int G = 8, L = 32, block = detail::kBlock;
+        static_assert(block == detail::kReduceBlock, "the kernel's reduction needs the reduce launch's block");
+        if (!res_->persistent || res_->group_size != G || !res_->fuse_reductions || res_->fuse_forces ||
+            res_->tile_lanes == 1 || tile_width(program.n, program.build_lanes) != L || program.n == 0 ||
+            !res_->cooperative())
+            return false;
+        auto kernel = detail::program_steps_kernel<G, L, block, P>;
+        int per_sm = 0;
+        cuda_check(cudaOccupancyMaxActiveBlocksPerMultiprocessor(&per_sm, kernel, block, 0), "occupancy");
+        if (per_sm == 0)
+            return false;
+        using T = typename P::Sum;
+        auto const [chunk, reduce_blocks] = reduce_layout(program.n);
+        res_->reserve(res_->partials, res_->partial_bytes, std::size_t(reduce_blocks) * sizeof(T));
+        unsigned* ticket = res_->ticket_word();
+        // no more blocks than the widest pass has
+        long long const widest = std::max({static_cast<long long>(detail::blocks_for(program.n, L)),
+                                           static_cast<long long>((program.slots + block - 1) / block),
+                                           static_cast<long long>(reduce_blocks)});
+        unsigned const blocks = unsigned(std::min<long long>(widest, static_cast<long long>(per_sm) * res_->sms()));
+        T* partials = static_cast<T*>(res_->partials);
+        long long chunk_arg = chunk;
+        unsigned reduce_arg = reduce_blocks;
+        P prog = program;
+        void* args[] = {&count, &prog, &partials, &ticket, &chunk_arg, &reduce_arg};
+        cuda_check(cudaLaunchCooperativeKernel(reinterpret_cast<void const*>(kernel), dim3(blocks), dim3(block), args, 0,
+                                               res_->stream),
+                   "persistent steps kernel launch");
+        ++res_->persistent_launches;
+        return true;
+    }
+#endif
+
     // Shared by copies of the backend (the Minimizer holds one by value).
     struct Resources
     {
@@ -706,7 +872,11 @@ class Thrust
         std::size_t ticket_bytes = 0;
         bool fuse_forces = false;
         bool thrust_for_each = false;
+        bool persistent = false; // until it is measured on a GPU (benchmarks/RESULTS.md)
+        long long persistent_launches = 0;
         long long resident = 0; // threads the GPU holds at once (SMs x threads per SM)
+        int sm_count = 0;
+        bool cooperative_launch = false;
         std::uint64_t graph_generation = ~std::uint64_t(0);
         std::map<int, cudaGraphExec_t> graphs;
 
@@ -724,15 +894,31 @@ class Thrust
 
         long long resident_threads()
         {
-            if (resident == 0)
-            {
-                int dev = 0, sms = 0, per_sm = 0;
-                cuda_check(cudaGetDevice(&dev), "cudaGetDevice");
-                cuda_check(cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, dev), "SM count");
-                cuda_check(cudaDeviceGetAttribute(&per_sm, cudaDevAttrMaxThreadsPerMultiProcessor, dev), "threads/SM");
-                resident = static_cast<long long>(sms) * per_sm;
-            }
+            query_device();
             return resident;
+        }
+        int sms()
+        {
+            query_device();
+            return sm_count;
+        }
+        bool cooperative()
+        {
+            query_device();
+            return cooperative_launch;
+        }
+        void query_device()
+        {
+            if (resident != 0)
+                return;
+            int dev = 0, count = 0, per_sm = 0, coop = 0;
+            cuda_check(cudaGetDevice(&dev), "cudaGetDevice");
+            cuda_check(cudaDeviceGetAttribute(&count, cudaDevAttrMultiProcessorCount, dev), "SM count");
+            cuda_check(cudaDeviceGetAttribute(&per_sm, cudaDevAttrMaxThreadsPerMultiProcessor, dev), "threads/SM");
+            cuda_check(cudaDeviceGetAttribute(&coop, cudaDevAttrCooperativeLaunch, dev), "cooperative launch");
+            sm_count = count;
+            cooperative_launch = coop != 0;
+            resident = static_cast<long long>(count) * per_sm;
         }
 
         // Grow a device scratch buffer to `bytes`. Never inside a graph capture (the first,

@@ -6,7 +6,9 @@
 //   Drift -> BinRods -> SortCells -> BuildVerlet -> PairForces(+kick) -> reduce, then Decide
 // (the three neighbour kernels return at once unless a rebuild is flagged on the device; they
 // go through run_if, which the CUDA backend can turn into a conditional graph node; the last
-// three go through for_each_grouped_reduce_then, which it can make one kernel).
+// three go through for_each_grouped_reduce_then, which it can make one kernel). The undamped
+// step is also written down as data (minimize/step_program.hpp), so that a backend can run a
+// whole batch of steps in one kernel (the CUDA backend's persistent steps).
 // The host looks at the device state once per `check_interval` steps: that is when overflow
 // flags are handled (restore the batch's snapshot, grow, repeat) and convergence is judged.
 //
@@ -19,6 +21,7 @@
 //   upload(std::vector<T> const&, vector<T>&);  download(vector<T> const&, std::vector<T>&);
 //   read(T const*) -> T;  write(T*, T);  copy(vector<T> const&, vector<T>&);
 //   run_if(int const* flag, int mask, body);  run_steps(count, key, step);  name(), device()
+//   optional: run_program_steps(count, key, program, step) (minimize/step_program.hpp)
 
 #include <algorithm>
 #include <chrono>
@@ -44,6 +47,7 @@
 #include "scpack/kernels/reorder.hpp"
 #include "scpack/minimize/fire.hpp"
 #include "scpack/minimize/status.hpp"
+#include "scpack/minimize/step_program.hpp"
 #include "scpack/neighbor/cell_grid.hpp"
 #include "scpack/packing.hpp"
 
@@ -283,12 +287,14 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         to_caller_order(t);
     }
 
-    // Rod order on the device. automatic: cell order from kSortMinRods rods up, where the
-    // per-rod arrays outgrow the caches (below that they fit in L2 and sorting buys nothing);
-    // cell_sorted / as_given force it either way (tests, benchmarks). Every output (packing,
-    // forces, contacts) is in the caller's order whatever the layout.
+    // Rod order on the device. automatic: cell order from kSortMinRods rods up. Neighbours
+    // then sit near each other in memory, so a warp's gathers share cache lines even where
+    // the arrays fit in L2: 1.05-1.10x at N 6144 on the H100, 1.1-1.2x at N 1024-6144 on the
+    // CPU, 2.17x at 1e6 (benchmarks/RESULTS.md). cell_sorted / as_given force it either way
+    // (tests, benchmarks). Every output (packing, forces, contacts) is in the caller's order
+    // whatever the layout.
     enum class RodOrder { automatic, cell_sorted, as_given };
-    static constexpr std::size_t kSortMinRods = 32768;
+    static constexpr std::size_t kSortMinRods = 1024;
     void set_rod_order(RodOrder o)
     {
         rod_order_ = o;
@@ -688,20 +694,29 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         return true;
     }
 
+    // The neighbour rebuild's three passes (each returns at once unless a rebuild is flagged).
+    kernels::BinRods<Real> bin_pass()
+    {
+        return {be_.data(pos_), grid_, be_.data(cell_count_), be_.data(cell_binned_), cell_cap_, be_.data(flags_)};
+    }
+    kernels::SortCells sort_pass()
+    {
+        return {be_.data(cell_count_), be_.data(cell_binned_), be_.data(cell_slots_), cell_cap_, be_.data(flags_)};
+    }
+    std::size_t sort_slots() const { return std::size_t(cells_) * std::size_t(cell_cap_); }
+    kernels::BuildVerlet<Real> build_pass()
+    {
+        return {be_.data(pos_),    be_.data(axis_),      be_.data(half_len_), be_.data(diam_),      grid_,
+                be_.data(cell_count_), be_.data(cell_slots_), cell_cap_,      be_.data(nbr_count_), be_.data(nbr_list_),
+                nbr_cap_,          prm_.skin,            be_.data(ref_pos_),  be_.data(ref_axis_), be_.data(flags_),
+                h_max_,            d_max_,               cull_cells_,         tip_prefilter_};
+    }
+
     void build_neighbors()
     {
-        int* flags = be_.data(flags_);
-        be_.for_each(n_, kernels::BinRods<Real>{be_.data(pos_), grid_, be_.data(cell_count_), be_.data(cell_binned_),
-                                                cell_cap_, flags});
-        be_.for_each(std::size_t(cells_) * std::size_t(cell_cap_),
-                     kernels::SortCells{be_.data(cell_count_), be_.data(cell_binned_), be_.data(cell_slots_),
-                                        cell_cap_, flags});
-        be_.for_each_tiled(n_, build_lanes_, kernels::BuildVerlet<Real>{be_.data(pos_), be_.data(axis_), be_.data(half_len_),
-                                                    be_.data(diam_), grid_, be_.data(cell_count_),
-                                                    be_.data(cell_slots_), cell_cap_, be_.data(nbr_count_),
-                                                    be_.data(nbr_list_), nbr_cap_, prm_.skin, be_.data(ref_pos_),
-                                                    be_.data(ref_axis_), flags, h_max_, d_max_, cull_cells_,
-                                                    tip_prefilter_});
+        be_.for_each(n_, bin_pass());
+        be_.for_each(sort_slots(), sort_pass());
+        be_.for_each_tiled(n_, build_lanes_, build_pass());
     }
 
     template <bool Damped, bool Kick> kernels::PairForces<Real, Damped, Kick> pair_forces_pass()
@@ -752,26 +767,61 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         be_.write(be_.data(fire_), fs);
     }
 
+    // The undamped step as data (minimize/step_program.hpp): drift, the guarded rebuild,
+    // forces with the kick, the step's sums and the policy's decision.
+    auto step_program()
+    {
+        using Decide = typename Policy::Decide;
+        int* flags = be_.data(flags_);
+        kernels::AndThen<Decide, kernels::FinishRebuild> const decide{
+            Decide{be_.data(fire_), be_.data(sums_), prm_.policy}, kernels::FinishRebuild{flags}};
+        kernels::Drift<Real> const drift{view(), be_.data(fire_), box_, Real(1) / prm_.mass, be_.data(ref_pos_),
+                                         be_.data(ref_axis_), Real(0.5) * prm_.skin, flags};
+        return StepProgram<kernels::Drift<Real>, kernels::BinRods<Real>, kernels::SortCells, kernels::BuildVerlet<Real>,
+                           kernels::PairForces<Real, false, true>, kernels::StepSumsOf<Real>, StepSums<Real>,
+                           CombineStepSums<Real>, decltype(decide)>{
+            n_,           sort_slots(),     build_lanes_, flags, int(REBUILD_NEEDED),
+            drift,        bin_pass(),       sort_pass(),  build_pass(),
+            pair_forces_pass<false, true>(), kernels::StepSumsOf<Real>{view(), prm_.mass, be_.data(fire_)},
+            StepSums<Real>{}, CombineStepSums<Real>{}, be_.data(sums_), decide};
+    }
+
+    bool damped() const { return prm_.contact.c_n > 0; }
+
     void step()
     {
+        if (!damped()) // forces with the kick, then reductions and decision (one kernel if the backend fuses)
+        {
+            launch_step(be_, step_program());
+            return;
+        }
+        // damping reads neighbours' velocities: kick after all forces
         int* flags = be_.data(flags_);
         be_.for_each(n_, kernels::Drift<Real>{view(), be_.data(fire_), box_, Real(1) / prm_.mass, be_.data(ref_pos_),
                                               be_.data(ref_axis_), Real(0.5) * prm_.skin, flags});
         be_.run_if(flags, int(REBUILD_NEEDED), [this] { build_neighbors(); });
-        // the forces, then the step's reductions and the policy's decision on the device
         using Decide = typename Policy::Decide;
-        kernels::StepSumsOf<Real> const terms{view(), prm_.mass, be_.data(fire_)};
         kernels::AndThen<Decide, kernels::FinishRebuild> const decide{
             Decide{be_.data(fire_), be_.data(sums_), prm_.policy}, kernels::FinishRebuild{flags}};
-        if (prm_.contact.c_n > 0) // damping reads neighbours' velocities: kick after all forces
+        be_.for_each_grouped(n_, pair_forces_pass<true, false>());
+        be_.for_each(n_, kernels::Kick<Real>{view(), be_.data(fire_), Real(1) / prm_.mass});
+        be_.transform_reduce_then(n_, kernels::StepSumsOf<Real>{view(), prm_.mass, be_.data(fire_)}, StepSums<Real>{},
+                                  CombineStepSums<Real>{}, be_.data(sums_), decide);
+    }
+
+    // `count` steps through the backend: as a program of steps where the backend can run one
+    // (the CUDA backend's persistent kernel), else as captured launches.
+    void run_steps_on_backend(int count)
+    {
+        if constexpr (runs_step_programs<Backend>::value)
         {
-            be_.for_each_grouped(n_, pair_forces_pass<true, false>());
-            be_.for_each(n_, kernels::Kick<Real>{view(), be_.data(fire_), Real(1) / prm_.mass});
-            be_.transform_reduce_then(n_, terms, StepSums<Real>{}, CombineStepSums<Real>{}, be_.data(sums_), decide);
+            if (!damped())
+            {
+                be_.run_program_steps(count, generation_, step_program(), [this] { step(); });
+                return;
+            }
         }
-        else // forces with the kick, then reductions and decision (one kernel if the backend fuses)
-            be_.for_each_grouped_reduce_then(n_, pair_forces_pass<false, true>(), terms, StepSums<Real>{},
-                                             CombineStepSums<Real>{}, be_.data(sums_), decide);
+        be_.run_steps(count, generation_, [this] { step(); });
     }
 
     // `count` steps; on a buffer overflow the batch is repeated from its snapshot.
@@ -780,7 +830,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         snapshot();
         while (true)
         {
-            be_.run_steps(count, generation_, [this] { step(); });
+            run_steps_on_backend(count);
             if (!handle_overflow())
                 return;
             restore_snapshot();
