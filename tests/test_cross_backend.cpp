@@ -160,8 +160,13 @@ TEST_CASE("persistent steps (one kernel for a batch): the trajectory of separate
         REQUIRE(be_on.persistent_launches() > 0);
         REQUIRE(be_off.persistent_launches() == 0);
     }
+    auto const a = on.packing(), b = off.packing();
+    double dmax = 0;
+    for (std::size_t i = 0; i < a.pos.size(); ++i)
+        dmax = std::max(dmax, norm(a.pos[i] - b.pos[i]));
+    INFO("max |dr| " << dmax << ", E " << on.fire_state().energy << " / " << off.fire_state().energy);
     REQUIRE(on.rebuilds() > 10);
     REQUIRE(on.rebuilds() == off.rebuilds());
-    REQUIRE(bit_identical(on.packing(), off.packing()));
+    REQUIRE(bit_identical(a, b));
     REQUIRE(on.fire_state().energy == off.fire_state().energy);
 }
