@@ -757,8 +757,8 @@ class Thrust
     // `count` steps of a StepProgram (minimize/step_program.hpp). On CUDA, with persistent
     // steps on, one cooperative kernel runs them all (detail::program_steps_kernel) where it
     // computes what the launches would: the default launch shapes (force groups of 8, fused
-    // reductions, the force pass not fused) and a neighbour build of 32 lanes, i.e. up to
-    // ~8400 rods on an H100, where a step's cost is its launches. Otherwise run_steps(step).
+    // reductions, the force pass not fused) and a neighbour build of 32 lanes (up to ~1e4
+    // rods on an H100). Otherwise run_steps(step).
     using runs_step_programs = void; // see minimize/step_program.hpp
     template <class P, class Step>
     void run_program_steps(int count, std::uint64_t generation, P const& program, Step const& step) const
@@ -780,7 +780,9 @@ class Thrust
 #endif
     }
 
-    // Run program steps in one persistent kernel where it applies (CUDA; default off).
+    // Run program steps in one persistent kernel where it applies (CUDA). Off by default: on
+    // an H100 it gave the same trajectory bit for bit at the same speed (within 2% at N 3072 to
+    // 1e4), which showed that a step's time is its passes, not its launches.
     void set_persistent_steps(bool on)
     {
 #if SCPACK_THRUST_CUDA
@@ -872,7 +874,7 @@ class Thrust
         std::size_t ticket_bytes = 0;
         bool fuse_forces = false;
         bool thrust_for_each = false;
-        bool persistent = false; // until it is measured on a GPU (benchmarks/RESULTS.md)
+        bool persistent = false; // no gain on an H100 (benchmarks/RESULTS.md 1a)
         long long persistent_launches = 0;
         long long resident = 0; // threads the GPU holds at once (SMs x threads per SM)
         int sm_count = 0;
