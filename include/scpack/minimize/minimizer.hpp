@@ -732,7 +732,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
 
     void reduce_sums()
     {
-        be_.transform_reduce_into(n_, kernels::StepSumsOf<Real>{view(), prm_.mass, be_.data(fire_)}, StepSums<Real>{},
+        be_.transform_reduce_into(n_, step_terms(), StepSums<Real>{},
                                   CombineStepSums<Real>{}, be_.data(sums_));
     }
 
@@ -767,23 +767,30 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         be_.write(be_.data(fire_), fs);
     }
 
+    kernels::Drift<Real> drift_pass()
+    {
+        return {view(), be_.data(fire_), box_, Real(1) / prm_.mass, be_.data(ref_pos_), be_.data(ref_axis_),
+                Real(0.5) * prm_.skin, be_.data(flags_)};
+    }
+    kernels::StepSumsOf<Real> step_terms() { return {view(), prm_.mass, be_.data(fire_)}; }
+    // the policy's decision from the step's sums, then the end of a rebuild (one thread)
+    auto decide_pass()
+    {
+        using Decide = typename Policy::Decide;
+        return kernels::AndThen<Decide, kernels::FinishRebuild>{Decide{be_.data(fire_), be_.data(sums_), prm_.policy},
+                                                               kernels::FinishRebuild{be_.data(flags_)}};
+    }
+
     // The undamped step as data (minimize/step_program.hpp): drift, the guarded rebuild,
     // forces with the kick, the step's sums and the policy's decision.
     auto step_program()
     {
-        using Decide = typename Policy::Decide;
-        int* flags = be_.data(flags_);
-        kernels::AndThen<Decide, kernels::FinishRebuild> const decide{
-            Decide{be_.data(fire_), be_.data(sums_), prm_.policy}, kernels::FinishRebuild{flags}};
-        kernels::Drift<Real> const drift{view(), be_.data(fire_), box_, Real(1) / prm_.mass, be_.data(ref_pos_),
-                                         be_.data(ref_axis_), Real(0.5) * prm_.skin, flags};
         return StepProgram<kernels::Drift<Real>, kernels::BinRods<Real>, kernels::SortCells, kernels::BuildVerlet<Real>,
                            kernels::PairForces<Real, false, true>, kernels::StepSumsOf<Real>, StepSums<Real>,
-                           CombineStepSums<Real>, decltype(decide)>{
-            n_,           sort_slots(),     build_lanes_, flags, int(REBUILD_NEEDED),
-            drift,        bin_pass(),       sort_pass(),  build_pass(),
-            pair_forces_pass<false, true>(), kernels::StepSumsOf<Real>{view(), prm_.mass, be_.data(fire_)},
-            StepSums<Real>{}, CombineStepSums<Real>{}, be_.data(sums_), decide};
+                           CombineStepSums<Real>, decltype(decide_pass())>{
+            n_,           sort_slots(), build_lanes_, be_.data(flags_), int(REBUILD_NEEDED),
+            drift_pass(), bin_pass(),   sort_pass(),  build_pass(),     pair_forces_pass<false, true>(),
+            step_terms(), StepSums<Real>{}, CombineStepSums<Real>{}, be_.data(sums_), decide_pass()};
     }
 
     bool damped() const { return prm_.contact.c_n > 0; }
@@ -796,17 +803,12 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
             return;
         }
         // damping reads neighbours' velocities: kick after all forces
-        int* flags = be_.data(flags_);
-        be_.for_each(n_, kernels::Drift<Real>{view(), be_.data(fire_), box_, Real(1) / prm_.mass, be_.data(ref_pos_),
-                                              be_.data(ref_axis_), Real(0.5) * prm_.skin, flags});
-        be_.run_if(flags, int(REBUILD_NEEDED), [this] { build_neighbors(); });
-        using Decide = typename Policy::Decide;
-        kernels::AndThen<Decide, kernels::FinishRebuild> const decide{
-            Decide{be_.data(fire_), be_.data(sums_), prm_.policy}, kernels::FinishRebuild{flags}};
+        be_.for_each(n_, drift_pass());
+        be_.run_if(be_.data(flags_), int(REBUILD_NEEDED), [this] { build_neighbors(); });
         be_.for_each_grouped(n_, pair_forces_pass<true, false>());
         be_.for_each(n_, kernels::Kick<Real>{view(), be_.data(fire_), Real(1) / prm_.mass});
-        be_.transform_reduce_then(n_, kernels::StepSumsOf<Real>{view(), prm_.mass, be_.data(fire_)}, StepSums<Real>{},
-                                  CombineStepSums<Real>{}, be_.data(sums_), decide);
+        be_.transform_reduce_then(n_, step_terms(), StepSums<Real>{}, CombineStepSums<Real>{}, be_.data(sums_),
+                                  decide_pass());
     }
 
     // `count` steps through the backend: as a program of steps where the backend can run one
