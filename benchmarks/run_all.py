@@ -18,7 +18,8 @@ Suites
   gpu-pers  a batch of steps as one persistent kernel (pers=1, where it applies) against the
             graph of separate launches (the default), same call
   gpu-tip   the neighbour build's tip prefilter (default) against none (tip=0), same call, and
-            rods in cell order at N 6144 (sort=1; off there by default)
+            rods in cell order at N 6144 (sort=1; measured when the default sorted only from
+            32,768 rods; it now sorts from 1024, so these rows repeat the default)
   scan  time to converge (and z, dz, p) over phi near jamming, to place "near jamming".
 Each run is one bench_fire process printing one JSON line; all lines go to --out.
 """

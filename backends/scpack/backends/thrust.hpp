@@ -245,7 +245,7 @@ template <int G, class F> __global__ void tiled_kernel(long long n, F f)
 }
 // Many steps of a StepProgram (minimize/step_program.hpp) in one cooperative kernel: the
 // passes of a step are separated by grid-wide syncs instead of kernel boundaries, so a step
-// costs 3 syncs (6 with a rebuild) instead of 6 graph nodes. Every pass walks the virtual
+// costs 3 syncs (6 with a rebuild) instead of the graph's 6 nodes (5 with conditional launches). Every pass walks the virtual
 // blocks its own launch would have (grid-stride over blocks of Block threads), so each index
 // sees the same lanes, and the reduction the same chunks and combine order, as in the
 // separate launches: the same arithmetic in the same order.
@@ -757,8 +757,9 @@ class Thrust
     // `count` steps of a StepProgram (minimize/step_program.hpp). On CUDA, with persistent
     // steps on, one cooperative kernel runs them all (detail::program_steps_kernel) where it
     // computes what the launches would: the default launch shapes (force groups of 8, fused
-    // reductions, the force pass not fused) and a neighbour build of 32 lanes (up to ~1e4
-    // rods on an H100). Otherwise run_steps(step).
+    // reductions, the force pass not fused) and a neighbour build of 32 lanes (tile_width: a
+    // hint of 32, or N below the GPU's resident threads / 16, ~17,000 rods on an H100).
+    // Otherwise run_steps(step).
     using runs_step_programs = void; // see minimize/step_program.hpp
     template <class P, class Step>
     void run_program_steps(int count, std::uint64_t generation, P const& program, Step const& step) const

@@ -7,9 +7,11 @@
 //   1. drift(i)                                  for i < n
 //   2. if (*flag & mask):  bin(i) for i < n,  sort(t) for t < slots,  build(i, tile) for i < n
 //   3. forces: a grouped functor (partial / combine / finish, kernels/pair_forces.hpp), i < n
-//   4. *out = init op terms(0) op ... op terms(n - 1);  then(0)
+//   4. *out = the op-sum of init and terms(i) over i < n;  then(0)
 //
-// with every pass complete before the next one starts. terms(i) may read what forces wrote
+// with every pass complete before the next one starts. The order of the sum in 4 is the
+// backend's (CUDA: chunks, then the chunk totals in chunk order); a backend that runs the
+// program must sum in the order its launches do, or trajectories part by round-off. terms(i) may read what forces wrote
 // for index i. The passes check the flag themselves (they return at once without a
 // rebuild), so running step 2 unconditionally is also correct, only slower.
 #include <cstddef>
