@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One device call: configure and build everything with CUDA (sm_90), run the whole test suite
 # (CPU backends and the CUDA one), then the requested benchmark suite. Output under $OUT.
-#   bash benchmarks/gpu_session.sh [tests] [profile] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
+#   bash benchmarks/gpu_session.sh [tests] [profile] [profile-warm] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
 #   suites: see benchmarks/run_all.py. REBUILD=0 reuses an existing build-gpu; DEADLINE=S
 #   gives a study without a budget the time left of S seconds from the start; SKIP="a.jsonl ..."
 #   continues a study, skipping the runs those files hold. TARGETS="a b" builds only those
@@ -29,6 +29,16 @@ for s in "$@"; do
           build-gpu/benchmarks/bench_fire_cuda steps $sc 1100 100 > "$f" 2>&1
         python3 benchmarks/ncu_summary.py "$f"
       done;;
+    profile-warm) # the plan of RESULTS 1a: the steady step at 6144 with warm caches, and the
+      # 1e6 rebuild's BuildVerlet (throughput and stall sections); not yet run
+      f="$OUT/ncu_warm_6144_20.csv"
+      timeout 150 ncu --clock-control none --cache-control none --metrics gpu__time_duration.sum --csv \
+        --launch-skip 6000 --launch-count 120 build-gpu/benchmarks/bench_fire_cuda steps 6144 20 0.24 1100 100 > "$f" 2>&1
+      python3 benchmarks/ncu_summary.py "$f"
+      timeout 240 ncu --clock-control none --cache-control none --kernel-name-base demangled --kernel-name regex:BuildVerlet --launch-skip 2 \
+        --launch-count 2 --section SpeedOfLight --section WarpStateStats --section Occupancy \
+        build-gpu/benchmarks/bench_fire_cuda steps 1000000 10 0.45 20 10 > "$OUT/ncu_build_1e6.txt" 2>&1
+      grep -E "Duration|Throughput|Stall|Occupancy|Registers" "$OUT/ncu_build_1e6.txt" | head -40;;
     study) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --quick --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study-full) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study=*) # study=ALPHAS[:BUDGET_S]: the full study on those alphas, seeds 1 and 2
