@@ -74,27 +74,47 @@ TEST_CASE("minimised packings agree in status, z, f and p", "[cross-backend]")
     REQUIRE(std::abs(ob.p - oa.p) < 4 * 1.414 * 0.069 * 0.5 * (oa.p + ob.p));
 }
 
+namespace
+{
+double max_position_difference(Packing<double> const& a, Packing<double> const& b)
+{
+    double dmax = 0;
+    for (std::size_t i = 0; i < a.pos.size(); ++i)
+        dmax = std::max(dmax, norm(a.pos[i] - b.pos[i]));
+    return dmax;
+}
+
+// `steps` steps of one scene on two backends that differ in one launch switch: the same
+// rebuilds (more than 10: the guarded launches ran) and the same trajectory bit for bit.
+void require_same_trajectory(Packing<double> const& p, TestBackend const& be_on, TestBackend const& be_off,
+                             long long steps)
+{
+    minimize::MinimizeParams<double> prm;
+    minimize::Minimizer<TestBackend> on(be_on, p, prm), off(be_off, p, prm);
+    on.run_steps(steps);
+    off.run_steps(steps);
+    auto const a = on.packing(), b = off.packing();
+    INFO("rebuilds " << on.rebuilds() << " / " << off.rebuilds() << ", max |dr| " << max_position_difference(a, b)
+                     << ", E " << on.fire_state().energy << " / " << off.fire_state().energy);
+    REQUIRE(on.rebuilds() > 10);
+    REQUIRE(on.rebuilds() == off.rebuilds());
+    REQUIRE(bit_identical(a, b));
+    REQUIRE(on.fire_state().energy == off.fire_state().energy);
+}
+} // namespace
+
 TEST_CASE("conditional neighbour launches change nothing: the same trajectory bit for bit", "[cross-backend]")
 {
     // On CUDA the rebuild kernels of a captured batch go into a conditional graph node, skipped
     // when no rod has moved half the skin; the same kernels run in the same order otherwise.
     // 3000 steps of an early relaxation (many rebuilds) with it on and off: equal bit for bit.
     // (On the OpenMP device system run_if always launches, and this checks the harness only.)
-    auto const p = random_scene(1024, 10, 0.4, 5);
-    minimize::MinimizeParams<double> prm;
     auto be_on = make_test_backend(), be_off = make_test_backend();
     be_on.set_conditional_launches(true);
     be_off.set_conditional_launches(false);
     be_on.set_persistent_steps(false); // graphs on both sides
     be_off.set_persistent_steps(false);
-    minimize::Minimizer<TestBackend> on(be_on, p, prm), off(be_off, p, prm);
-    on.run_steps(3000);
-    off.run_steps(3000);
-    INFO("rebuilds " << on.rebuilds() << " / " << off.rebuilds());
-    REQUIRE(on.rebuilds() > 10);
-    REQUIRE(on.rebuilds() == off.rebuilds());
-    REQUIRE(bit_identical(on.packing(), off.packing()));
-    REQUIRE(on.fire_state().energy == off.fire_state().energy);
+    require_same_trajectory(random_scene(1024, 10, 0.4, 5), be_on, be_off, 3000);
 }
 
 TEST_CASE("forces, reductions and FIRE decision in one kernel: the step of separate launches", "[cross-backend]")
@@ -127,10 +147,7 @@ TEST_CASE("forces, reductions and FIRE decision in one kernel: the step of separ
     REQUIRE(fb.mix_f == Approx(fa.mix_f).epsilon(1e-12).margin(1e-300));
     fused.run_steps(10);
     split.run_steps(10);
-    auto const a = fused.packing(), b = split.packing();
-    double dmax = 0;
-    for (std::size_t i = 0; i < a.pos.size(); ++i)
-        dmax = std::max(dmax, norm(a.pos[i] - b.pos[i]));
+    double const dmax = max_position_difference(fused.packing(), split.packing());
     INFO("after 11 steps: max |dr| " << dmax << ", E " << fused.fire_state().energy << " / "
                                      << split.fire_state().energy);
     REQUIRE(dmax < 1e-10);
@@ -145,28 +162,14 @@ TEST_CASE("persistent steps (one kernel for a batch): the trajectory of separate
     // blocks of its own launch, so 3000 steps of an early relaxation (many rebuilds) must give
     // the graph of separate launches bit for bit. On the OpenMP device system both sides are
     // the same launches, and this checks the harness only.
-    auto const p = random_scene(1024, 10, 0.4, 9);
-    minimize::MinimizeParams<double> prm;
     auto be_on = make_test_backend(), be_off = make_test_backend();
     be_on.set_persistent_steps(true);
     be_off.set_persistent_steps(false);
-    minimize::Minimizer<TestBackend> on(be_on, p, prm), off(be_off, p, prm);
-    on.run_steps(3000);
-    off.run_steps(3000);
-    INFO("rebuilds " << on.rebuilds() << " / " << off.rebuilds() << ", persistent launches "
-                     << be_on.persistent_launches());
+    require_same_trajectory(random_scene(1024, 10, 0.4, 9), be_on, be_off, 3000);
+    INFO("persistent launches " << be_on.persistent_launches());
     if (TestBackend::name() == "cuda")
     {
         REQUIRE(be_on.persistent_launches() > 0);
         REQUIRE(be_off.persistent_launches() == 0);
     }
-    auto const a = on.packing(), b = off.packing();
-    double dmax = 0;
-    for (std::size_t i = 0; i < a.pos.size(); ++i)
-        dmax = std::max(dmax, norm(a.pos[i] - b.pos[i]));
-    INFO("max |dr| " << dmax << ", E " << on.fire_state().energy << " / " << off.fire_state().energy);
-    REQUIRE(on.rebuilds() > 10);
-    REQUIRE(on.rebuilds() == off.rebuilds());
-    REQUIRE(bit_identical(a, b));
-    REQUIRE(on.fire_state().energy == off.fire_state().energy);
 }

@@ -75,16 +75,22 @@ template <int G, class F> __device__ typename F::Partial tile_total(F const& f, 
     return p;
 }
 
-// One tile of G threads per index; the tile's first lane finishes.
-template <int G, class F> __global__ void grouped_kernel(long long n, F f)
+// Thread `tid` of a grouped pass over n indices: lane tid % G of index tid / G; the tile's
+// first lane finishes. The one mapping of the grouped kernel and the persistent kernel.
+template <int G, class F> __device__ void grouped_at(F const& f, long long tid, long long n)
 {
-    long long const tid = static_cast<long long>(blockIdx.x) * blockDim.x + threadIdx.x;
     long long const i = tid / G;
     int const lane = int(tid % G);
     bool const active = i < n;
     typename F::Partial const p = tile_total<G>(f, i, lane, active);
     if (active && lane == 0)
         f.finish(int(i), p);
+}
+
+// One tile of G threads per index.
+template <int G, class F> __global__ void grouped_kernel(long long n, F f)
+{
+    grouped_at<G>(f, static_cast<long long>(blockIdx.x) * blockDim.x + threadIdx.x, n);
 }
 
 // The end of a one-kernel reduction: every block has its total in thread 0 (block_total);
@@ -235,13 +241,19 @@ template <int G> struct CudaTile
 
 // One tile of G threads per index; tiles never straddle indices, so a tile past the end
 // returns as a whole.
+// Thread `tid` of a tiled pass over n indices: its tile of G threads runs index tid / G.
+// The one mapping of the tiled kernel and the persistent kernel.
+template <int G, class F, class Tile> __device__ void tiled_at(F const& f, long long tid, long long n, Tile const& t)
+{
+    long long const i = tid / G;
+    if (i < n)
+        f(int(i), CudaTile<G>{t});
+}
+
 template <int G, class F> __global__ void tiled_kernel(long long n, F f)
 {
-    auto t = cooperative_groups::tiled_partition<G>(cooperative_groups::this_thread_block());
-    long long const i = (static_cast<long long>(blockIdx.x) * blockDim.x + threadIdx.x) / G;
-    if (i >= n)
-        return;
-    f(int(i), CudaTile<G>{t});
+    auto const t = cooperative_groups::tiled_partition<G>(cooperative_groups::this_thread_block());
+    tiled_at<G>(f, static_cast<long long>(blockIdx.x) * blockDim.x + threadIdx.x, n, t);
 }
 // Many steps of a StepProgram (minimize/step_program.hpp) in one cooperative kernel: the
 // passes of a step are separated by grid-wide syncs instead of kernel boundaries, so a step
@@ -278,23 +290,11 @@ __global__ void __launch_bounds__(Block) program_steps_kernel(int count, P p, ty
                 p.sort(int(t));
             grid.sync();
             for (long long b = blockIdx.x; b < build_blocks; b += gridDim.x)
-            {
-                long long const i = (b * Block + threadIdx.x) / L;
-                if (i < n)
-                    p.build(int(i), CudaTile<L>{tile});
-            }
+                tiled_at<L>(p.build, b * Block + threadIdx.x, n, tile);
             grid.sync();
         }
         for (long long b = blockIdx.x; b < force_blocks; b += gridDim.x)
-        {
-            long long const tid = b * Block + threadIdx.x;
-            long long const i = tid / G;
-            int const lane = int(tid % G);
-            bool const active = i < n;
-            auto const part = tile_total<G>(p.forces, i, lane, active);
-            if (active && lane == 0)
-                p.forces.finish(int(i), part);
-        }
+            grouped_at<G>(p.forces, b * Block + threadIdx.x, n);
         grid.sync();
         for (unsigned b = blockIdx.x; b < reduce_blocks; b += gridDim.x)
         {
@@ -453,9 +453,7 @@ class Thrust
     void set_thrust_for_each(bool on)
     {
 #if SCPACK_THRUST_CUDA
-        if (res_->thrust_for_each != on)
-            res_->clear_graphs();
-        res_->thrust_for_each = on;
+        set_graph_option(&Resources::thrust_for_each, on);
 #else
         (void)on;
 #endif
@@ -610,9 +608,7 @@ class Thrust
     void set_fuse_forces(bool on)
     {
 #if SCPACK_THRUST_CUDA
-        if (res_->fuse_forces != on)
-            res_->clear_graphs();
-        res_->fuse_forces = on;
+        set_graph_option(&Resources::fuse_forces, on);
 #else
         (void)on;
 #endif
@@ -694,9 +690,7 @@ class Thrust
     void set_conditional_launches(bool on)
     {
 #if SCPACK_THRUST_CUDA
-        if (res_->conditional != on)
-            res_->clear_graphs(); // cached graphs were captured the other way
-        res_->conditional = on;
+        set_graph_option(&Resources::conditional, on);
 #else
         (void)on;
 #endif
@@ -795,6 +789,16 @@ class Thrust
 
   private:
 #if SCPACK_THRUST_CUDA
+    struct Resources;
+    // Set a switch that changes which kernels a step launches: cached graphs were captured
+    // the other way, so they go when it changes.
+    void set_graph_option(bool Resources::*option, bool on) const
+    {
+        if (res_.get()->*option != on)
+            res_->clear_graphs();
+        res_.get()->*option = on;
+    }
+
     // Lanes per index of a tiled launch: the hint (4..32) raised until the launch fills the GPU,
     // unless set_tile_lanes fixed it.
     int tile_width(std::size_t n, int lanes_hint) const

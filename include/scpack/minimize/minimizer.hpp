@@ -744,7 +744,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         while (true)
         {
             build_neighbors();
-            if (prm_.contact.c_n > 0)
+            if (damped())
                 be_.for_each_grouped(n_, pair_forces_pass<true, false>());
             else
                 be_.for_each_grouped(n_, pair_forces_pass<false, false>());
