@@ -22,7 +22,11 @@ set(SCPACK_BACKEND_TESTS
   test_forces.cpp
   test_neighbors.cpp
   test_pressure.cpp
+  test_response.cpp
 )
+# Backend tests that need Eigen (the fits): host compilers only (omp, thrust-omp).
+set(host_only_srcs test_moduli.cpp)
+include(${PROJECT_SOURCE_DIR}/cmake/scpack_eigen.cmake)
 
 foreach(src IN LISTS SCPACK_CORE_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
@@ -40,25 +44,27 @@ target_link_libraries(scpack_tests_core PRIVATE scpack::scpack ${SCPACK_CATCH_MA
 target_include_directories(scpack_tests_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME core COMMAND scpack_tests_core)
 
-add_executable(scpack_tests_omp ${backend_srcs} ${SCPACK_CATCH_MAIN_SRC})
-target_link_libraries(scpack_tests_omp PRIVATE scpack::scpack ${SCPACK_CATCH_MAIN})
+add_executable(scpack_tests_omp ${backend_srcs} ${host_only_srcs} ${SCPACK_CATCH_MAIN_SRC})
+target_link_libraries(scpack_tests_omp PRIVATE scpack::scpack scpack_eigen ${SCPACK_CATCH_MAIN})
 target_include_directories(scpack_tests_omp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The OpenMP backend at 1 and 2 threads (results must not depend on it).
 add_test(NAME omp_1thread COMMAND scpack_tests_omp)
 set_tests_properties(omp_1thread PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 add_test(NAME omp_2threads COMMAND scpack_tests_omp)
-set_tests_properties(omp_2threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+# Passive waits: a spinning OpenMP barrier beside another test (ctest -j) costs whole time
+# slices per parallel region (README, "sc_jam", Threads); the policy is read only at start-up.
+set_tests_properties(omp_2threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE")
 
 # Thrust against the OpenMP backend: only in the Thrust executables.
 set(thrust_only_srcs test_cross_backend.cpp)
 
 if(TARGET scpack_thrust_omp)
-  add_executable(scpack_tests_thrust_omp ${backend_srcs} ${thrust_only_srcs} ${SCPACK_CATCH_MAIN_SRC})
-  target_link_libraries(scpack_tests_thrust_omp PRIVATE scpack_thrust_omp ${SCPACK_CATCH_MAIN})
+  add_executable(scpack_tests_thrust_omp ${backend_srcs} ${thrust_only_srcs} ${host_only_srcs} ${SCPACK_CATCH_MAIN_SRC})
+  target_link_libraries(scpack_tests_thrust_omp PRIVATE scpack_thrust_omp scpack_eigen ${SCPACK_CATCH_MAIN})
   target_include_directories(scpack_tests_thrust_omp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(scpack_tests_thrust_omp PRIVATE SCPACK_TEST_BACKEND_THRUST)
   add_test(NAME thrust_omp COMMAND scpack_tests_thrust_omp)
-  set_tests_properties(thrust_omp PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+  set_tests_properties(thrust_omp PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE")
 endif()
 
 if(TARGET scpack_thrust_cuda)

@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "scpack/box/deformation.hpp"
 #include "scpack/contact/harmonic_contact.hpp"
 #include "scpack/core/error.hpp"
 #include "scpack/core/views.hpp"
@@ -105,6 +106,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
 {
   public:
     using Params = MinimizeParams<Real, Policy>;
+    using Scalar = Real;
     using Contact = kernels::ContactRecord<Real>;
     template <class T> using DVec = typename Backend::template vector<T>;
 
@@ -397,28 +399,34 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         return res;
     }
 
-    // Affine volume change dV/V = -dgamma (orientations and lengths unchanged).
-    void compress(Real dgamma)
+    // One affine step of the box and the centres on the device (box/deformation.hpp): the rods
+    // are left at rest, the cell grid follows the box, and forces and the energy are those of
+    // the deformed configuration. The FIRE state (dt, alpha) is kept: reset_fire() restarts it.
+    void deform(box::Deformation kind, Real dgamma)
     {
-        Packing<Real> p = packing();
-        Real const scale = std::cbrt(Real(1) - dgamma);
-        for (auto& r : p.pos)
-            r = box::affine_compress(r, scale);
-        p.box.edge *= scale;
-        upload(p);
+        box::AffineStep<Real> const step{kind, dgamma};
+        box::PeriodicBox<Real> const deformed = step.apply(box_);
+        if (!(pair_reach() < deformed.max_min_image_reach()))
+        {
+            std::ostringstream os;
+            os << "scpack::Minimizer::deform: after " << box::to_string(kind) << " by " << double(dgamma)
+               << " (edge " << double(deformed.edge) << ", strain " << double(deformed.strain)
+               << ") the minimum image no longer holds for the pair reach " << double(pair_reach());
+            throw Error(os.str());
+        }
+        Real const shear = kind == box::Deformation::shear ? dgamma : Real(0);
+        be_.for_each(n_, box::AffineMapCentres<Real>{be_.data(pos_), be_.data(vel_), be_.data(angmom_), deformed,
+                                                     step.scale(), shear});
+        box_ = deformed;
+        setup_neighbors(); // the grid follows the box
+        ++generation_;     // captured launches hold the old box and grid by value
+        sort_rods();
         initial_forces();
     }
 
-    // Affine simple shear x += dgamma y with the Lees-Edwards strain raised by dgamma.
-    void shear(Real dgamma)
-    {
-        Packing<Real> p = packing();
-        for (auto& r : p.pos)
-            r = box::affine_shear(r, dgamma);
-        p.box.strain += dgamma;
-        upload(p);
-        initial_forces();
-    }
+    // Affine volume change dV/V = -dgamma; affine simple shear x += dgamma y (Lees-Edwards).
+    void compress(Real dgamma) { deform(box::Deformation::bulk, dgamma); }
+    void shear(Real dgamma) { deform(box::Deformation::shear, dgamma); }
 
     // Restart FIRE (dt, alpha) after a deformation, keeping the step counter.
     void reset_fire()
