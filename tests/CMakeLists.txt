@@ -51,9 +51,9 @@ target_include_directories(scpack_tests_omp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME omp_1thread COMMAND scpack_tests_omp)
 set_tests_properties(omp_1thread PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 add_test(NAME omp_2threads COMMAND scpack_tests_omp)
-# Passive waits: a spinning OpenMP barrier beside another test (ctest -j) costs whole time
-# slices per parallel region (README, "sc_jam", Threads); the policy is read only at start-up.
-set_tests_properties(omp_2threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE")
+# Short spins: libgomp's default spin at every barrier beside another test (ctest -j) costs
+# whole time slices per parallel region (README, "sc_jam", Threads); it is read at start-up.
+set_tests_properties(omp_2threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;GOMP_SPINCOUNT=1000")
 
 # Thrust against the OpenMP backend: only in the Thrust executables.
 set(thrust_only_srcs test_cross_backend.cpp)
@@ -64,7 +64,7 @@ if(TARGET scpack_thrust_omp)
   target_include_directories(scpack_tests_thrust_omp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(scpack_tests_thrust_omp PRIVATE SCPACK_TEST_BACKEND_THRUST)
   add_test(NAME thrust_omp COMMAND scpack_tests_thrust_omp)
-  set_tests_properties(thrust_omp PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE")
+  set_tests_properties(thrust_omp PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;GOMP_SPINCOUNT=1000")
 endif()
 
 if(TARGET scpack_thrust_cuda)

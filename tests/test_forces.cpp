@@ -1,7 +1,7 @@
 // Contact forces and torques against central finite differences of the energy
 // E = sum k delta^2 / 2, computed here by an independent all-pairs sum (brute-force minimum
 // image over the lattice images, exact closest points). Exact geometry throughout
-// (NearParallelRule::exact): the blend is not conservative (SPEC section 2).
+// (NearParallelRule::exact): the blend is not conservative (docs/conventions.md, "Contact geometry").
 //
 // Conventions checked: F_i = -dE/dR_i; for a rotation of rod i by eps about the lab axis e,
 // u_i -> R(eps e) u_i (i.e. q -> exp(eps/2 e) q), dE/deps = -tau_i . e.

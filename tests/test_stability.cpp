@@ -37,7 +37,7 @@ Packing<double> pair_scene(Vec3<double> ri, Vec3<double> ui, Vec3<double> rj, Ve
 
 TEST_CASE("near-parallel contacts: the exact distance stalls, the paper's blend converges", "[stability]")
 {
-    // The SPEC's measured failure, in the smallest scene that shows it here: a jammed
+    // The measured failure of the paper's stopping rule (docs/conventions.md, "Stopping rules and statuses"), in the smallest scene that shows it here: a jammed
     // alpha = 4 packing. With the exact distance side contacts are pulled to exactly
     // parallel, where the distance has a kink: FIRE keeps resetting and does not converge
     // within the budget. With the interpolated near-parallel location it converges.

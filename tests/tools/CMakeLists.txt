@@ -38,9 +38,60 @@ add_test(NAME sc_jam_h5_roundtrip
 add_test(NAME sc_jam_kill_resume
   COMMAND bash ${tools_src}/kill_resume.sh $<TARGET_FILE:sc_jam> $<TARGET_FILE:sc_jam_h5_compare> ${work}/resume)
 
+add_test(NAME sc_jam_protocol
+  COMMAND bash ${tools_src}/protocol.sh $<TARGET_FILE:sc_jam> ${work}/protocol)
+
 add_test(NAME sc_jam_consumer
   COMMAND bash ${tools_src}/consumer.sh ${PROJECT_BINARY_DIR} ${tools_src}/consumer ${work}/consumer)
 
-set_tests_properties(sc_jam_bad_configs sc_jam_cli sc_jam_readme_table sc_jam_h5_roundtrip sc_jam_kill_resume sc_jam_consumer
+# fire.policy = fire2 runs FIRE 2.0 (another trajectory than FIRE's), converges, and the file
+# says so; the reader checks the file and that its resolved config is a fixed point
+add_test(NAME sc_jam_fire2
+  COMMAND bash -c "set -e; mkdir -p '${work}/fire2' && cd '${work}/fire2'
+    printf '{\"scene\":{\"n\":128,\"alpha\":2,\"large_fraction\":0,\"phi\":0.75}}' > fire.json
+    printf '{\"scene\":{\"n\":128,\"alpha\":2,\"large_fraction\":0,\"phi\":0.75},\"fire\":{\"policy\":\"fire2\"}}' > fire2.json
+    '$<TARGET_FILE:sc_jam>' fire2.json --output fire2.h5 --json --threads 1 > fire2_summary.json
+    grep -q '\"status\":\"converged\"' fire2_summary.json
+    h5dump -d /config/resolved fire2.h5 | grep -q '\"policy\": \"fire2\"'
+    '$<TARGET_FILE:sc_jam_h5_roundtrip>' fire2.h5
+    '$<TARGET_FILE:sc_jam>' fire.json --output fire.h5 --json --threads 1 > fire_summary.json
+    steps_fire=$(grep -o '\"steps\":[0-9]*' fire_summary.json); steps_fire2=$(grep -o '\"steps\":[0-9]*' fire2_summary.json)
+    echo \"FIRE $steps_fire, FIRE 2.0 $steps_fire2\"; test \"$steps_fire\" != \"$steps_fire2\"")
+
+# --max-steps overrides run.max_steps (the file's resolved config says so) and is validated
+# like it: exit 2 and no file for 0
+add_test(NAME sc_jam_max_steps
+  COMMAND bash -c "mkdir -p '${work}/max_steps' && cd '${work}/max_steps' && rm -f ms.h5 bad.h5 || exit 1
+    '$<TARGET_FILE:sc_jam>' --max-steps 10 --json --output ms.h5 > ms.json; rc=$?; cat ms.json
+    test $rc -eq 3 && grep -q '\"status\":\"not_converged\"' ms.json && grep -q '\"steps\":10,' ms.json || exit 1
+    h5dump -d /config/resolved ms.h5 | grep -q '\"max_steps\": 10,' || { echo 'resolved config lacks max_steps 10'; exit 1; }
+    '$<TARGET_FILE:sc_jam>' --max-steps 0 --output bad.h5 2> err.txt; rc=$?; cat err.txt
+    test $rc -eq 2 && grep -q 'run.max_steps = 0' err.txt && test ! -e bad.h5")
+
+# the human summary has the contact split and the side-contact pressure (as --json has)
+add_test(NAME sc_jam_summary
+  COMMAND bash -c "set -e; mkdir -p '${work}/summary' && cd '${work}/summary'
+    printf '{\"scene\":{\"n\":128,\"alpha\":2,\"large_fraction\":0,\"phi\":0.75}}' > cfg.json
+    '$<TARGET_FILE:sc_jam>' cfg.json --output summary.h5 --threads 1 > summary.txt; cat summary.txt
+    for k in z z_e z_s f z_c dz p p_s; do grep -q -E \"[ (]$k [-0-9]\" summary.txt || { echo \"summary lacks $k\"; exit 1; }; done")
+
+set_tests_properties(sc_jam_bad_configs sc_jam_protocol sc_jam_cli sc_jam_readme_table sc_jam_h5_roundtrip sc_jam_kill_resume sc_jam_consumer
+                     sc_jam_fire2 sc_jam_max_steps sc_jam_summary
   PROPERTIES LABELS tools TIMEOUT 120)
 set_tests_properties(sc_jam_consumer PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# --threads on thrust-omp: the run's thread count, its summary and its provenance
+if(TARGET sc_jam_thrust_omp)
+  add_test(NAME sc_jam_thrust_threads COMMAND bash ${tools_src}/thrust_threads.sh $<TARGET_FILE:sc_jam> ${work}/threads)
+  set_tests_properties(sc_jam_thrust_threads PROPERTIES LABELS tools TIMEOUT 120)
+endif()
+
+# --backend cuda where no GPU is visible: exit 1, a plain message, no file. Skipped (77)
+# without the cuda backend or with a GPU.
+add_test(NAME sc_jam_cuda_no_gpu
+  COMMAND bash -c "mkdir -p '${work}/nogpu' && cd '${work}/nogpu' && rm -f nogpu.h5 nogpu.h5.ckpt || exit 1
+    '$<TARGET_FILE:sc_jam>' --help | grep -q 'backend: .*cuda' || { echo 'no cuda backend in this build: skipped'; exit 77; }
+    nvidia-smi -L > /dev/null 2>&1 && { echo 'a GPU is visible: skipped'; exit 77; }
+    '$<TARGET_FILE:sc_jam>' --backend cuda --output nogpu.h5 2> err.txt; rc=$?; cat err.txt
+    test $rc -eq 1 && grep -q '^sc_jam: run failed: .*no CUDA GPU found' err.txt && test ! -e nogpu.h5 && test ! -e nogpu.h5.ckpt")
+set_tests_properties(sc_jam_cuda_no_gpu PROPERTIES LABELS tools TIMEOUT 120 SKIP_RETURN_CODE 77)

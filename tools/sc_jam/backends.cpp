@@ -6,12 +6,12 @@ namespace scjam
 std::vector<BackendEntry> const& backend_registry()
 {
     static std::vector<BackendEntry> const r = {
-        {"omp", "OpenMP on the host (threads: --threads)", &run_omp},
+        {"omp", "OpenMP on the host (threads: --threads)", &run_omp, &respond_omp},
 #if SCJAM_HAVE_THRUST_OMP
-        {"thrust-omp", "Thrust on its OpenMP device system (the GPU code path on the CPU)", &run_thrust_omp},
+        {"thrust-omp", "Thrust on its OpenMP device system (the GPU code path on the CPU)", &run_thrust_omp, &respond_thrust_omp},
 #endif
 #if SCJAM_HAVE_CUDA
-        {"cuda", "Thrust on CUDA (the first visible GPU)", &run_cuda},
+        {"cuda", "Thrust on CUDA (the first visible GPU)", &run_cuda, &respond_cuda},
 #endif
     };
     return r;

@@ -13,12 +13,14 @@ namespace scjam
 {
 
 using RunFunction = Outcome (*)(Settings const&, Hooks const&);
+using RespondFunction = Response (*)(Settings const&, scpack::Packing<double> const&); // the protocols
 
 struct BackendEntry
 {
     char const* name;
     char const* description;
     RunFunction run;
+    RespondFunction respond;
 };
 
 std::vector<BackendEntry> const& backend_registry();
@@ -26,11 +28,14 @@ BackendEntry const* find_backend(std::string const& name);
 std::string backend_names(); // "omp|..."
 
 Outcome run_omp(Settings const&, Hooks const&);
+Response respond_omp(Settings const&, scpack::Packing<double> const&);
 #if SCJAM_HAVE_THRUST_OMP
 Outcome run_thrust_omp(Settings const&, Hooks const&);
+Response respond_thrust_omp(Settings const&, scpack::Packing<double> const&);
 #endif
 #if SCJAM_HAVE_CUDA
 Outcome run_cuda(Settings const&, Hooks const&);
+Response respond_cuda(Settings const&, scpack::Packing<double> const&);
 #endif
 
 } // namespace scjam

@@ -79,6 +79,58 @@ bool parse_rule(std::string const& s, NearParallelRule& r)
     return false;
 }
 
+// protocol.run: "bulk", "shear" or both, comma-separated, each once ("" none).
+std::string protocols_string(std::vector<scpack::box::Deformation> const& v)
+{
+    std::string out;
+    for (auto d : v)
+        out += (out.empty() ? "" : ",") + std::string(scpack::box::to_string(d));
+    return out;
+}
+
+std::vector<scpack::box::Deformation> parse_protocols(std::string const& text, std::string const& field)
+{
+    std::vector<scpack::box::Deformation> v;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ','))
+    {
+        item.erase(0, item.find_first_not_of(" "));
+        item.erase(item.find_last_not_of(" ") + 1);
+        scpack::box::Deformation d{};
+        if (item == "bulk")
+            d = scpack::box::Deformation::bulk;
+        else if (item == "shear")
+            d = scpack::box::Deformation::shear;
+        else
+            throw ConfigError(field + " = \"" + text + "\": unknown protocol \"" + item + "\" (known: bulk, shear)");
+        if (std::find(v.begin(), v.end(), d) != v.end())
+            throw ConfigError(field + " = \"" + text + "\": " + item + " given twice");
+        v.push_back(d);
+    }
+    return v;
+}
+
+// The policies' own names (Policy::name), so that the config and the code cannot disagree.
+char const* policy_name(FirePolicy p)
+{
+    return p == FirePolicy::fire2 ? scpack::minimize::Fire2<double>::name : scpack::minimize::Fire<double>::name;
+}
+
+bool parse_policy(std::string const& s, FirePolicy& p)
+{
+    for (FirePolicy c : {FirePolicy::fire, FirePolicy::fire2})
+        if (s == policy_name(c))
+        {
+            p = c;
+            return true;
+        }
+    return false;
+}
+
+// FIRE 2.0's defaults are the policy's own (minimize/fire2.hpp: Guenole et al.'s values).
+scpack::minimize::Fire2Params<double> const kFire2Defaults{};
+
 #define REAL(SEC, NAME, DEF, DOC, FIELD)                                                                              \
     Key{SEC, NAME, Type::real, json(DEF), DOC, [](Settings& s, json const& v) { s.FIELD = v.get<double>(); },       \
         [](Settings const& s) { return json(double(s.FIELD)); }}
@@ -86,6 +138,19 @@ bool parse_rule(std::string const& s, NearParallelRule& r)
     Key{SEC, NAME, Type::integer, json(DEF), DOC,                                                                     \
         [](Settings& s, json const& v) { s.FIELD = static_cast<decltype(s.FIELD)>(v.get<long long>()); },           \
         [](Settings const& s) { return json(static_cast<long long>(s.FIELD)); }}
+// A field of MinimizeParams that both policies share (FIELD relative to it): set in both.
+#define PREAL(SEC, NAME, DEF, DOC, FIELD)                                                                             \
+    Key{SEC, NAME, Type::real, json(DEF), DOC,                                                                        \
+        [](Settings& s, json const& v) {                                                                              \
+            s.set_params([&](auto& p) { p.FIELD = static_cast<decltype(p.FIELD)>(v.get<double>()); });             \
+        },                                                                                                            \
+        [](Settings const& s) { return json(double(s.params.FIELD)); }}
+#define PINT(SEC, NAME, DEF, DOC, FIELD)                                                                              \
+    Key{SEC, NAME, Type::integer, json(DEF), DOC,                                                                     \
+        [](Settings& s, json const& v) {                                                                              \
+            s.set_params([&](auto& p) { p.FIELD = static_cast<decltype(p.FIELD)>(v.get<long long>()); });          \
+        },                                                                                                            \
+        [](Settings const& s) { return json(static_cast<long long>(s.params.FIELD)); }}
 
 std::vector<Key> const& keys()
 {
@@ -106,8 +171,8 @@ std::vector<Key> const& keys()
              "relax (the minimum-image limit edge/2 > l_max + d_max + skin is always enforced)",
              min_box_over_length),
         // --- contact -------------------------------------------------------------------------
-        REAL("contact", "k_n", 1.0, "normal spring constant (> 0)", params.contact.k_n),
-        REAL("contact", "c_n", 0.0, "normal damping (>= 0)", params.contact.c_n),
+        PREAL("contact", "k_n", 1.0, "normal spring constant (> 0)", contact.k_n),
+        PREAL("contact", "c_n", 0.0, "normal damping (>= 0)", contact.c_n),
         Key{"contact", "near_parallel_rule", Type::string, json("linear_theta"),
             "near-parallel contact rule: exact | linear_theta (the paper's blend) | smooth_theta (C1 weight) | "
             "lateral_miss (threshold on (l/2) sin theta)",
@@ -116,42 +181,65 @@ std::vector<Key> const& keys()
                 if (!parse_rule(v.get<std::string>(), r))
                     throw ConfigError("contact.near_parallel_rule = \"" + v.get<std::string>() +
                                       "\": must be one of exact, linear_theta, smooth_theta, lateral_miss");
-                s.params.contact.near_parallel.rule = r;
+                s.set_params([&](auto& p) { p.contact.near_parallel.rule = r; });
             },
             [](Settings const& s) { return json(rule_name(s.params.contact.near_parallel.rule)); }},
-        REAL("contact", "theta_thres", 0.1,
-             "threshold of the near-parallel rule: radians for *_theta rules (in (0, pi/2]), a length for "
-             "lateral_miss (> 0); ignored by exact",
-             params.contact.near_parallel.threshold),
+        PREAL("contact", "theta_thres", 0.1,
+              "threshold of the near-parallel rule: radians for *_theta rules (in (0, pi/2]), a length for "
+              "lateral_miss (> 0); ignored by exact",
+              contact.near_parallel.threshold),
         // --- fire ----------------------------------------------------------------------------
+        Key{"fire", "policy", Type::string, json("fire"),
+            "minimiser: fire (FIRE, tuned by the fire.* keys) | fire2 (FIRE 2.0, Guenole et al. 2020, tuned by "
+            "the fire2.* keys)",
+            [](Settings& s, json const& v) {
+                if (!parse_policy(v.get<std::string>(), s.policy))
+                    throw ConfigError("fire.policy = \"" + v.get<std::string>() + "\": must be one of fire, fire2");
+            },
+            [](Settings const& s) { return json(policy_name(s.policy)); }},
         INT("fire", "n_min", 5, "FIRE N_min: steps with P > 0 before dt grows (>= 0)", params.policy.n_min),
         REAL("fire", "f_inc", 1.1, "FIRE dt growth factor (>= 1)", params.policy.f_inc),
         REAL("fire", "f_dec", 0.5, "FIRE dt cut on P <= 0, in (0, 1)", params.policy.f_dec),
         REAL("fire", "alpha_start", 0.1, "FIRE initial mixing alpha, in [0, 1)", params.policy.alpha_start),
         REAL("fire", "f_alpha", 0.99, "FIRE alpha decay factor, in (0, 1]", params.policy.f_alpha),
         REAL("fire", "dt_max", 0.2, "FIRE largest time step (>= run.dt)", params.policy.dt_max),
+        // --- fire2 (fire.policy = fire2) -----------------------------------------------------
+        INT("fire2", "n_delay", kFire2Defaults.n_delay,
+            "FIRE 2.0 N_delay: steps with P > 0 before dt grows, and first steps without dt cuts (>= 0)",
+            params_fire2.policy.n_delay),
+        REAL("fire2", "f_inc", kFire2Defaults.f_inc, "FIRE 2.0 dt growth factor (>= 1)", params_fire2.policy.f_inc),
+        REAL("fire2", "f_dec", kFire2Defaults.f_dec, "FIRE 2.0 dt cut on P <= 0, in (0, 1)", params_fire2.policy.f_dec),
+        REAL("fire2", "alpha_start", kFire2Defaults.alpha_start, "FIRE 2.0 initial mixing alpha, in [0, 1)",
+             params_fire2.policy.alpha_start),
+        REAL("fire2", "f_alpha", kFire2Defaults.f_alpha, "FIRE 2.0 alpha decay factor, in (0, 1]",
+             params_fire2.policy.f_alpha),
+        REAL("fire2", "dt_max", kFire2Defaults.dt_max, "FIRE 2.0 largest time step (>= run.dt)",
+             params_fire2.policy.dt_max),
+        REAL("fire2", "dt_min", kFire2Defaults.dt_min,
+             "FIRE 2.0 smallest time step a cut leaves (the paper's 0.02 run.dt), in (0, run.dt]",
+             params_fire2.policy.dt_min),
         // --- run -----------------------------------------------------------------------------
-        REAL("run", "dt", 0.02, "initial time step, units of sqrt(m/k_n) (> 0)", params.dt),
-        REAL("run", "mass", 1.0, "mass of every rod (> 0)", params.mass),
-        REAL("run", "skin", 0.0, "Verlet-list skin, units of length (>= 0; 0 = automatic: 0.8 where the box allows it, else 0.3)", params.skin),
-        INT("run", "max_steps", 2000000, "step cap; reaching it ends as not_converged (>= 1)", params.max_steps),
-        INT("run", "check_interval", 500, "steps between host checks = the stopping-rule window (>= 1)",
-            params.check_interval),
-        REAL("run", "energy_rel_tol", 1e-6, "paper's rule: relative change of E over a window below this (> 0)",
-             params.energy_rel_tol),
-        REAL("run", "ekin_tol", 1e-12, "paper's rule: E_kin/N below this (> 0)", params.ekin_tol),
-        REAL("run", "residual_tol", 1e-3,
-             "max|F| and max|tau| relative to the mean contact force (times the mean half-length) below this (> 0)",
-             params.residual_tol),
-        REAL("run", "energy_floor", 1e-16, "E/N below this ends as unjammed (>= 0)", params.energy_floor),
-        INT("run", "stall_checks", 40, "windows meeting the paper's rule but not the residuals before stalled (>= 1)",
-            params.stall_checks),
-        REAL("run", "dt_stall", 1e-6, "FIRE dt below this times run.dt ends as stalled, in (0, 1)", params.dt_stall),
-        REAL("run", "blowup_factor", 1e3, "E above this times its start ends as diverged (> 1)", params.blowup_factor),
-        REAL("run", "max_move", 1.0,
-             "a rod moving more than this times the smallest diameter in one step ends as diverged "
-             "(the time step is far too large) (> 0)",
-             params.max_move),
+        PREAL("run", "dt", 0.02, "initial time step, units of sqrt(m/k_n) (> 0)", dt),
+        PREAL("run", "mass", 1.0, "mass of every rod (> 0)", mass),
+        PREAL("run", "skin", 0.0, "Verlet-list skin, units of length (>= 0; 0 = automatic: 0.8 where the box allows it, else 0.3)", skin),
+        PINT("run", "max_steps", 2000000, "step cap; reaching it ends as not_converged (>= 1)", max_steps),
+        PINT("run", "check_interval", 500, "steps between host checks = the stopping-rule window (>= 1)",
+             check_interval),
+        PREAL("run", "energy_rel_tol", 1e-6, "paper's rule: relative change of E over a window below this (> 0)",
+              energy_rel_tol),
+        PREAL("run", "ekin_tol", 1e-12, "paper's rule: E_kin/N below this (> 0)", ekin_tol),
+        PREAL("run", "residual_tol", 1e-3,
+              "max|F| and max|tau| relative to the mean contact force (times the mean half-length) below this (> 0)",
+              residual_tol),
+        PREAL("run", "energy_floor", 1e-16, "E/N below this ends as unjammed (>= 0)", energy_floor),
+        PINT("run", "stall_checks", 40, "windows meeting the paper's rule but not the residuals before stalled (>= 1)",
+             stall_checks),
+        PREAL("run", "dt_stall", 1e-6, "FIRE dt below this times run.dt ends as stalled, in (0, 1)", dt_stall),
+        PREAL("run", "blowup_factor", 1e3, "E above this times its start ends as diverged (> 1)", blowup_factor),
+        PREAL("run", "max_move", 1.0,
+              "a rod moving more than this times the smallest diameter in one step ends as diverged "
+              "(the time step is far too large) (> 0)",
+              max_move),
         // --- output --------------------------------------------------------------------------
         Key{"output", "path", Type::string, json("packing.h5"), "HDF5 file of the packing (--output overrides)",
             [](Settings& s, json const& v) { s.output_path = v.get<std::string>(); },
@@ -174,13 +262,38 @@ std::vector<Key> const& keys()
         Key{"execution", "backend", Type::string, json("omp"), "backend (--backend overrides)",
             [](Settings& s, json const& v) { s.backend = v.get<std::string>(); },
             [](Settings const& s) { return json(s.backend); }},
-        INT("execution", "threads", 0, "threads (>= 0; 0: the backend's default; --threads overrides)", threads),
+        INT("execution", "threads", 0,
+            "OpenMP threads of the omp and thrust-omp backends (>= 0; 0: OMP_NUM_THREADS, else the core count; "
+            "--threads overrides)",
+            threads),
+        // --- protocol (docs/moduli.md) -------------------------------------------------------
+        Key{"protocol", "run", Type::string, json(""),
+            "quasistatic protocols after the jam, comma-separated: bulk (K, K_s) and/or shear (mu, mu_s); empty: "
+            "none (--protocol overrides)",
+            [](Settings& s, json const& v) { s.protocol.run = parse_protocols(v.get<std::string>(), "protocol.run"); },
+            [](Settings const& s) { return json(protocols_string(s.protocol.run)); }},
+        INT("protocol", "steps", 8, "strain steps per protocol (>= 1)", protocol.steps),
+        REAL("protocol", "dgamma", 1e-5, "strain per step: dV/V = -dgamma (bulk), x += dgamma y (shear), in (0, 0.01]",
+             protocol.dgamma),
+        REAL("protocol", "residual_tol", 1e-6,
+             "each step's minimisation ends when max|F| and max|tau| are below this times the mean contact force "
+             "(times the mean half-length); the stress error must stay well below K dgamma (docs/moduli.md), in "
+             "[1.5e-8, 1e-2]",
+             protocol.residual_tol),
+        Key{"protocol", "both_signs", Type::boolean, json(false),
+            "also strain by -dgamma from the same start and fit both branches (the central estimate)",
+            [](Settings& s, json const& v) { s.protocol.both_signs = v.get<bool>(); },
+            [](Settings const& s) { return json(s.protocol.both_signs); }},
+        INT("protocol", "max_steps_per_step", 2000000, "FIRE step cap of each step's minimisation (>= 1)",
+            protocol.max_steps_per_step),
     };
     return k;
 }
 
 #undef REAL
 #undef INT
+#undef PREAL
+#undef PINT
 
 std::vector<std::string> sections()
 {
@@ -311,8 +424,23 @@ void validate_settings(Settings const& s)
     if (!(f.f_dec > 0 && f.f_dec < 1)) fail("fire.f_dec", f.f_dec, "must be in (0, 1)");
     if (!(f.alpha_start >= 0 && f.alpha_start < 1)) fail("fire.alpha_start", f.alpha_start, "must be in [0, 1)");
     if (!(f.f_alpha > 0 && f.f_alpha <= 1)) fail("fire.f_alpha", f.f_alpha, "must be in (0, 1]");
+    auto const& f2 = s.params_fire2.policy;
+    if (f2.n_delay < 0) fail("fire2.n_delay", f2.n_delay, "must be >= 0");
+    if (!(f2.f_inc >= 1)) fail("fire2.f_inc", f2.f_inc, "must be >= 1");
+    if (!(f2.f_dec > 0 && f2.f_dec < 1)) fail("fire2.f_dec", f2.f_dec, "must be in (0, 1)");
+    if (!(f2.alpha_start >= 0 && f2.alpha_start < 1))
+        fail("fire2.alpha_start", f2.alpha_start, "must be in [0, 1)");
+    if (!(f2.f_alpha > 0 && f2.f_alpha <= 1)) fail("fire2.f_alpha", f2.f_alpha, "must be in (0, 1]");
     if (!(p.dt > 0)) fail("run.dt", p.dt, "must be > 0");
-    if (!(f.dt_max >= p.dt)) fail("fire.dt_max", f.dt_max, "must be >= run.dt = " + show(p.dt));
+    // the time-step bounds against run.dt matter only to the policy that runs: a run.dt fit
+    // for one must not be refused for the other's defaults
+    if (s.policy == FirePolicy::fire && !(f.dt_max >= p.dt))
+        fail("fire.dt_max", f.dt_max, "must be >= run.dt = " + show(p.dt));
+    if (s.policy == FirePolicy::fire2 && !(f2.dt_max >= p.dt))
+        fail("fire2.dt_max", f2.dt_max, "must be >= run.dt = " + show(p.dt));
+    if (!(f2.dt_min > 0)) fail("fire2.dt_min", f2.dt_min, "must be > 0");
+    if (s.policy == FirePolicy::fire2 && !(f2.dt_min <= p.dt))
+        fail("fire2.dt_min", f2.dt_min, "must be <= run.dt = " + show(p.dt));
     if (!(p.mass > 0)) fail("run.mass", p.mass, "must be > 0");
     if (!(p.skin >= 0)) fail("run.skin", p.skin, "must be >= 0 (0: automatic)");
     if (p.max_steps < 1) fail("run.max_steps", p.max_steps, "must be >= 1");
@@ -342,6 +470,13 @@ void validate_settings(Settings const& s)
         fail("checkpoint.every_seconds", s.checkpoint_every_seconds, "must be >= 0");
     if (!find_backend(s.backend)) fail("execution.backend", s.backend, "unknown backend; available: " + backend_names());
     if (s.threads < 0) fail("execution.threads", s.threads, "must be >= 0");
+    auto const& pr = s.protocol;
+    if (pr.steps < 1) fail("protocol.steps", pr.steps, "must be >= 1");
+    if (!(pr.dgamma > 0 && pr.dgamma <= 0.01)) fail("protocol.dgamma", pr.dgamma, "must be in (0, 0.01]");
+    // sqrt(epsilon): below it the minimiser cannot resolve a residual (it refuses it too)
+    if (!(pr.residual_tol >= 1.5e-8 && pr.residual_tol <= 1e-2))
+        fail("protocol.residual_tol", pr.residual_tol, "must be in [1.5e-8, 1e-2]");
+    if (pr.max_steps_per_step < 1) fail("protocol.max_steps_per_step", pr.max_steps_per_step, "must be >= 1");
 
     // box: the same edge as init::random_packing
     int const n_large = int(std::lround(sc.large_fraction * sc.n));
@@ -511,6 +646,50 @@ std::string config_reference_text()
         os << "  " << k.path() << " (" << type_name(k.type) << ", default " << k.def.dump() << ")\n      " << k.doc
            << "\n";
     return os.str();
+}
+
+} // namespace scjam
+
+namespace scjam
+{
+
+std::vector<scpack::box::Deformation> parse_protocol_list(std::string const& text, std::string const& field)
+{
+    return parse_protocols(text, field);
+}
+
+ParsedConfig parse_config_over_stored(std::string const& stored_resolved, std::string const& overrides,
+                                      std::string const& origin)
+{
+    json merged;
+    try
+    {
+        merged = json::parse(stored_resolved);
+    }
+    catch (json::exception const& e)
+    {
+        throw ConfigError(origin + ": the stored config is not valid JSON (" + std::string(e.what()) + ")");
+    }
+    if (!overrides.empty())
+    {
+        json o;
+        try
+        {
+            o = json::parse(overrides);
+        }
+        catch (json::exception const& e)
+        {
+            throw ConfigError("the config given with --from is not valid JSON (" + std::string(e.what()) + ")");
+        }
+        if (!o.is_object())
+            throw ConfigError("the config given with --from must be a JSON object");
+        for (auto const& [section, value] : o.items())
+            if (section != "protocol" && section != "output" && section != "execution")
+                throw ConfigError(section + ": with --from only the protocol, output and execution sections may be "
+                                            "given (the packing's model and run come from the file)");
+        merged.merge_patch(o);
+    }
+    return parse_config(merged.dump(), origin);
 }
 
 } // namespace scjam

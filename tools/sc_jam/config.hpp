@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "settings.hpp"
 
@@ -35,6 +36,14 @@ std::string config_reference_text();
 
 // The resolved config of settings (JSON text).
 std::string resolved_config(Settings const& s);
+
+// protocol.run's syntax ("bulk,shear"), for --protocol; `field` names it in messages.
+std::vector<scpack::box::Deformation> parse_protocol_list(std::string const& text, std::string const& field);
+
+// --from: the packing file's stored (resolved) config with `overrides` (a JSON object holding
+// only protocol, output and execution sections; empty: none) merged over it.
+ParsedConfig parse_config_over_stored(std::string const& stored_resolved, std::string const& overrides,
+                                      std::string const& origin);
 
 // Re-check settings changed after parsing (command-line overrides); throws ConfigError.
 void validate_settings(Settings const& s);

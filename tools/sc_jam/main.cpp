@@ -1,17 +1,21 @@
 // sc_jam: JSON config in, one HDF5 packing out (README.md, "sc_jam").
 //
-//   sc_jam [CONFIG.json] [--output FILE] [--backend NAME] [--threads N] [--quiet] [--json]
-//   sc_jam --resume CHECKPOINT [--output FILE] [--backend NAME] [--threads N]
+//   sc_jam [CONFIG.json] [--output FILE] [--backend NAME] [--threads N] [--max-steps N] [--quiet] [--json]
+//   sc_jam --resume CHECKPOINT [--output FILE] [--backend NAME] [--threads N] [--max-steps N]
+//   sc_jam CONFIG.json --protocol bulk,shear         jam, then the quasistatic protocols
+//   sc_jam --from PACKING.h5 --protocol bulk,shear --output RESPONSE.h5 [CONFIG.json]
 //   sc_jam --print-default-config
 //
 // Exit codes: 0 converged and written; 3 written, status not converged (not_converged,
 // stalled, unjammed); 1 run failed (diverged: nothing written; or an I/O error); 2 bad
-// command line or config (nothing written).
+// command line or config (nothing written). With protocols: 3 also when a protocol step did
+// not converge.
 
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -24,6 +28,7 @@
 #include "config.hpp"
 #include "h5util.hpp"
 #include "output.hpp"
+#include "response_io.hpp"
 #include "scpack/core/error.hpp"
 
 namespace
@@ -44,24 +49,132 @@ std::string read_text(std::string const& path)
 std::string fmt(double v, int prec = 6)
 {
     char b[64];
-    std::snprintf(b, sizeof b, "%.*g", prec, v);
+    std::snprintf(b, sizeof b, "%.*g", prec, v == 0 ? 0.0 : v); // never "-0"
     return b;
+}
+
+// Steps of a response that did not converge (their stresses carry the minimiser's error).
+long long unconverged_steps(Response const& r)
+{
+    long long n = 0;
+    for (auto const& s : r.series)
+        for (auto const& st : s.steps)
+            n += st.status != scpack::minimize::Status::converged;
+    return n;
+}
+
+nlohmann::json response_json(Response const& r)
+{
+    nlohmann::json j = nlohmann::json::object();
+    for (auto const& s : r.series)
+    {
+        auto const f = fit_series(s);
+        bool const bulk = s.kind == scpack::box::Deformation::bulk;
+        std::string const m = bulk ? "K" : "mu";
+        long long bad = 0;
+        for (auto const& st : s.steps)
+            bad += st.status != scpack::minimize::Status::converged;
+        auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+        j[scpack::box::to_string(s.kind)] = {{m, num(f.modulus)},         {m + "_err", num(f.modulus_err)},
+                                             {m + "_s", num(f.side)},     {m + "_s_err", num(f.side_err)},
+                                             {"r2", num(f.r2)},           {"n_fit", f.n_fit},
+                                             {"rearranged", f.first_rearranged}, {"unconverged_steps", bad},
+                                             {"fire_steps", s.fire_steps}, {"wall_seconds", s.wall_seconds}};
+    }
+    return j;
+}
+
+void print_response(Response const& r)
+{
+    for (auto const& s : r.series)
+    {
+        auto const f = fit_series(s);
+        bool const bulk = s.kind == scpack::box::Deformation::bulk;
+        std::cout << "  " << scpack::box::to_string(s.kind) << ": " << (bulk ? "K " : "mu ") << fmt(f.modulus, 5)
+                  << " +- " << fmt(f.modulus_err, 2) << ", " << (bulk ? "K_s " : "mu_s ") << fmt(f.side, 5) << " +- "
+                  << fmt(f.side_err, 2) << " (" << f.note << "; R^2 " << fmt(f.r2, 8) << "; " << s.fire_steps
+                  << " FIRE steps, " << fmt(s.wall_seconds, 3) << " s)\n";
+    }
+    if (long long const bad = unconverged_steps(r))
+        std::cout << "  warning: " << bad << " protocol step(s) did not converge to protocol.residual_tol; their "
+                  << "stresses carry the minimiser's error (docs/moduli.md: the linear_theta rule can floor "
+                  << "above it; smooth_theta reaches it)\n";
+}
+
+// libgomp spins 300,000 rounds (~3 ms) at every barrier before it sleeps. A run is thousands
+// of tiny parallel regions per second, so runs that share cores (two runs, or one beside a
+// compiler) take each other's cores for whole time slices: 30-100x slower. 1000 rounds
+// (~10 us) still catch the next region of a step; measured, it keeps a lone run within 1.3x of
+// the full spin and runs that share cores within 1.3x of never spinning, which costs a lone
+// run 2.2-2.7x (README, "sc_jam"). libgomp reads the setting once, as it loads, before main
+// (setenv here is too late), so sc_jam runs itself again, once, unless the caller chose.
+void bound_openmp_spinning(char** argv)
+{
+    if (std::getenv("GOMP_SPINCOUNT") || std::getenv("OMP_WAIT_POLICY"))
+        return;
+    ::setenv("GOMP_SPINCOUNT", "1000", 1);
+    ::execv("/proc/self/exe", argv);
+    // no /proc: go on with the runtime's default
+}
+
+// sc_jam --from: the protocols on a packing file, written as a copy of it with /response.
+int respond_from(PackingFile const& in, std::string const& from, Settings const& s, BackendEntry const& be,
+                 std::string const& command_line, bool quiet, bool json_summary)
+{
+    Response r;
+    try
+    {
+        r = be.respond(s, in.packing);
+        write_response_copy(from, s.output_path, r, s.protocol, command_line);
+    }
+    catch (std::exception const& e)
+    {
+        std::cerr << "sc_jam: --from " << from << ": " << e.what() << "\n";
+        return 1;
+    }
+    bool const ok = unconverged_steps(r) == 0;
+    if (json_summary)
+        std::cout << nlohmann::json{{"from", from}, {"output", s.output_path}, {"response", response_json(r)},
+                                    {"backend", r.backend_name}, {"threads", r.threads},
+                                    {"wall_seconds", r.wall_seconds}}
+                         .dump()
+                  << "\n";
+    else if (!quiet)
+    {
+        std::cout << "sc_jam: protocols on " << from << " (" << r.backend_name << ", " << r.device << ", "
+                  << fmt(r.wall_seconds, 3) << " s)\n";
+        print_response(r);
+        std::cout << "  written " << s.output_path << "\n";
+    }
+    return ok ? 0 : 3;
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
+    bound_openmp_spinning(argv);
     CLI::App app{"sc_jam: a jammed packing of soft spherocylinders by FIRE minimisation, from a JSON config to an "
                  "HDF5 file. With no config, a small built-in default scene."};
-    std::string config_path, output, backend, resume;
+    std::string config_path, output, backend, resume, from, protocols;
     int threads = -1;
+    long long max_steps = 0;
     bool quiet = false, json_summary = false, print_default = false, print_reference = false;
     app.add_option("config", config_path, "JSON config (missing keys take their defaults)");
     app.add_option("-o,--output", output, "output HDF5 file (overrides output.path)");
     app.add_option("-b,--backend", backend, "backend: " + backend_names() + " (overrides execution.backend)");
-    app.add_option("-t,--threads", threads, "threads (overrides execution.threads; 0: backend default)");
+    app.add_option("-t,--threads", threads,
+                   "OpenMP threads (overrides execution.threads; 0: OMP_NUM_THREADS, else the core count). "
+                   "Idle threads spin 1000 rounds, then sleep (GOMP_SPINCOUNT=1000), unless GOMP_SPINCOUNT or "
+                   "OMP_WAIT_POLICY is set");
+    CLI::Option* max_steps_opt =
+        app.add_option("--max-steps", max_steps, "step cap (overrides run.max_steps; reaching it: not_converged)");
     app.add_option("--resume", resume, "continue from a checkpoint (its stored config is used)");
+    CLI::Option* protocol_opt = app.add_option(
+        "--protocol", protocols, "quasistatic protocols after the jam: bulk, shear or bulk,shear (overrides protocol.run)");
+    app.add_option("--from", from,
+                   "run the protocols on this packing file (written by sc_jam; only read) instead of jamming; its "
+                   "stored config is used, CONFIG may give protocol, output and execution sections");
     app.add_flag("-q,--quiet", quiet, "no progress line and no summary");
     app.add_flag("--json", json_summary, "print the summary as one JSON object on stdout");
     app.add_flag("--print-default-config", print_default, "print the complete default config with a \"_doc\" per section");
@@ -96,9 +209,29 @@ int main(int argc, char** argv)
     ParsedConfig pc;
     Checkpoint ckpt;
     bool const resuming = !resume.empty();
+    bool const responding = !from.empty();
+    PackingFile from_file;
     try
     {
-        if (resuming)
+        if (responding && resuming)
+            throw ConfigError("--from and --resume exclude each other");
+        if (responding)
+        {
+            try
+            {
+                from_file = read_packing_file(from);
+            }
+            catch (std::exception const& e)
+            {
+                throw ConfigError("--from " + std::string(e.what()));
+            }
+            pc = parse_config_over_stored(from_file.config_resolved, config_path.empty() ? "" : read_text(config_path),
+                                          from);
+            pc.given = from_file.config_given;
+            if (output.empty())
+                throw ConfigError("--from needs --output (the input file is never modified)");
+        }
+        else if (resuming)
         {
             if (!config_path.empty())
                 throw ConfigError("--resume takes its config from the checkpoint: give no CONFIG");
@@ -127,6 +260,18 @@ int main(int argc, char** argv)
             pc.settings.backend = backend;
         if (threads >= 0)
             pc.settings.threads = threads;
+        if (max_steps_opt->count() > 0)
+            pc.settings.set_params([&](auto& p) { p.max_steps = max_steps; });
+        if (protocol_opt->count() > 0)
+            pc.settings.protocol.run = parse_protocol_list(protocols, "--protocol");
+        if (responding)
+        {
+            if (pc.settings.protocol.run.empty())
+                throw ConfigError("--from needs --protocol bulk, shear or bulk,shear (or protocol.run)");
+            std::error_code ec;
+            if (std::filesystem::equivalent(from, pc.settings.output_path, ec))
+                throw ConfigError("--output " + pc.settings.output_path + " is the --from file: it is never modified");
+        }
         validate_settings(pc.settings);
         pc.resolved = resolved_config(pc.settings);
     }
@@ -138,6 +283,8 @@ int main(int argc, char** argv)
     Settings const& s = pc.settings;
     std::string const ckpt_path = s.checkpoint_path.empty() ? s.output_path + ".ckpt" : s.checkpoint_path;
     BackendEntry const* be = find_backend(s.backend);
+    if (responding)
+        return respond_from(from_file, from, s, *be, command_line, quiet, json_summary);
 
     bool const live = !quiet && !json_summary && ::isatty(STDERR_FILENO);
     bool live_shown = false;
@@ -179,9 +326,25 @@ int main(int argc, char** argv)
                   << "; no packing written (try a smaller run.dt or fire.dt_max)\n";
         return 1;
     }
+    // the protocols start from the packing exactly as the file holds it (as --from would)
+    Response response;
+    bool const respond = !s.protocol.run.empty() && r.status == scpack::minimize::Status::converged;
+    if (respond)
+    {
+        try
+        {
+            response = be->respond(s, o.packing);
+        }
+        catch (std::exception const& e)
+        {
+            std::cerr << "sc_jam: protocols failed: " << e.what() << "; no packing written\n";
+            return 1;
+        }
+    }
     try
     {
-        write_packing(s.output_path, o, s, pc.given, pc.resolved, make_provenance(&o, s, command_line));
+        write_packing(s.output_path, o, s, pc.given, pc.resolved, make_provenance(&o, s, command_line),
+                      respond ? &response : nullptr);
     }
     catch (std::exception const& e)
     {
@@ -193,7 +356,7 @@ int main(int argc, char** argv)
         std::error_code ec;
         std::filesystem::remove(ckpt_path, ec);
     }
-    bool const converged = r.status == scpack::minimize::Status::converged;
+    bool const converged = r.status == scpack::minimize::Status::converged && unconverged_steps(response) == 0;
     auto const& ob = o.obs;
     if (json_summary)
     {
@@ -223,6 +386,8 @@ int main(int argc, char** argv)
                             {"backend", o.backend_name},
                             {"threads", o.threads},
                             {"sessions", o.sessions}};
+        if (respond)
+            j["response"] = response_json(response);
         std::cout << j.dump() << "\n";
     }
     else if (!quiet)
@@ -232,11 +397,15 @@ int main(int argc, char** argv)
                   << fmt(r.steps_per_second, 4) << " steps/s, " << o.backend_name << ", " << o.device << ")\n"
                   << "  N " << ob.n << ", phi " << fmt(ob.phi, 5) << ", N_c " << ob.contacts << ", N_r " << ob.rattlers
                   << "\n"
-                  << "  z " << fmt(ob.z, 5) << ", f " << fmt(ob.f, 4) << ", z_c " << fmt(ob.z_c, 5) << ", dz "
-                  << fmt(ob.dz, 4) << "\n"
-                  << "  p " << fmt(ob.p, 5) << ", E/N " << fmt(ob.energy_per_particle, 5) << " (exact geometry "
-                  << fmt(o.obs_exact.energy_per_particle, 5) << ")\n"
+                  << "  z " << fmt(ob.z, 5) << " (z_e " << fmt(ob.z_e, 5) << ", z_s " << fmt(ob.z_s, 5) << "), f "
+                  << fmt(ob.f, 4) << ", z_c " << fmt(ob.z_c, 5) << ", dz " << fmt(ob.dz, 4) << "\n"
+                  << "  p " << fmt(ob.p, 5) << " (p_s " << fmt(ob.p_s, 5) << "), E/N " << fmt(ob.energy_per_particle, 5)
+                  << " (exact geometry " << fmt(o.obs_exact.energy_per_particle, 5) << ")\n"
                   << "  written " << s.output_path << "\n";
+        if (respond)
+            print_response(response);
+        else if (!s.protocol.run.empty())
+            std::cout << "  protocols not run: the packing did not converge\n";
     }
     return converged ? 0 : 3;
 }

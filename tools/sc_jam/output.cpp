@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "h5util.hpp"
+#include "response_io.hpp"
 #include "scpack/geometry/segment_distance.hpp"
 #include "scpack/version.hpp"
 
@@ -223,7 +224,7 @@ Provenance make_provenance(Outcome const* o, Settings const& s, std::string cons
 }
 
 void write_packing(std::string const& path, Outcome const& o, Settings const& s, std::string const& config_given,
-                   std::string const& config_resolved, Provenance const& prov)
+                   std::string const& config_resolved, Provenance const& prov, Response const* response)
 {
     h5::quiet();
     atomic_h5(path, [&](hid_t f) {
@@ -269,6 +270,8 @@ void write_packing(std::string const& path, Outcome const& o, Settings const& s,
             h5::write_scalar<long long>(g, "seed", (long long)s.scene.seed);
         }
         write_config_and_provenance(f, config_given, config_resolved, prov);
+        if (response)
+            write_response(f, *response, s.protocol);
     });
 }
 

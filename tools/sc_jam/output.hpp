@@ -17,8 +17,9 @@ struct Provenance
 
 Provenance make_provenance(Outcome const* o, Settings const& s, std::string const& command_line);
 
+// With `response`: its /response group too (the protocols run on this packing).
 void write_packing(std::string const& path, Outcome const& o, Settings const& s, std::string const& config_given,
-                   std::string const& config_resolved, Provenance const& prov);
+                   std::string const& config_resolved, Provenance const& prov, Response const* response = nullptr);
 
 void write_checkpoint(std::string const& path, Checkpoint const& c, std::string const& config_given,
                       std::string const& config_resolved, Provenance const& prov);

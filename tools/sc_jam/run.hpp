@@ -3,6 +3,8 @@
 // minimisation with checkpoints at fixed step boundaries, contacts and observables under the
 // model's near-parallel rule and under the exact geometry. Instantiated once per backend in
 // run_<backend>.cpp; the front end (main.cpp) reaches it through the registry in backends.hpp.
+// fire.policy picks the Minimizer's policy, a template parameter: each backend's translation
+// unit holds one instantiation per policy.
 //
 // Bit-identical resume: checkpoints are taken in Minimizer::minimize's on_check, which runs
 // after every decision of a check window; Minimizer::restore() uploads the saved arrays bit
@@ -18,9 +20,12 @@
 namespace scjam
 {
 
-template <class Backend> Outcome run_jam(Backend backend, Settings const& s, Hooks const& hooks)
+// The run with one policy; params are that policy's (Settings::params or params_fire2).
+template <class Policy, class Backend>
+Outcome run_policy(Backend backend, Settings const& s, scpack::minimize::MinimizeParams<double, Policy> const& params,
+                   Hooks const& hooks)
 {
-    using M = scpack::minimize::Minimizer<Backend, double>;
+    using M = scpack::minimize::Minimizer<Backend, double, Policy>;
     using clock = std::chrono::steady_clock;
     auto const t0 = clock::now();
     Outcome out;
@@ -29,7 +34,7 @@ template <class Backend> Outcome run_jam(Backend backend, Settings const& s, Hoo
 
     scpack::Packing<double> const start =
         hooks.resume ? hooks.resume->packing : scpack::init::random_packing<double>(s.scene);
-    M m(std::move(backend), start, s.params);
+    M m(std::move(backend), start, params);
     double wall_before = 0;
     if (hooks.resume)
     {
@@ -68,12 +73,60 @@ template <class Backend> Outcome run_jam(Backend backend, Settings const& s, Hoo
         out.contacts = m.contacts();
         scpack::geometry::NearParallelRule const exact = scpack::geometry::NearParallelRule::exact;
         out.contacts_exact = m.contacts(&exact);
-        double const k_n = double(s.params.contact.k_n);
+        double const k_n = double(params.contact.k_n);
         out.obs = scpack::observables::compute_observables(out.packing, out.contacts, k_n);
         out.obs_exact = scpack::observables::compute_observables(out.packing, out.contacts_exact, k_n);
     }
     out.wall_seconds_total = wall_before + std::chrono::duration<double>(clock::now() - t0).count();
     return out;
+}
+
+template <class Backend> Outcome run_jam(Backend backend, Settings const& s, Hooks const& hooks)
+{
+    switch (s.policy)
+    {
+    case FirePolicy::fire2:
+        return run_policy<scpack::minimize::Fire2<double>>(std::move(backend), s, s.params_fire2, hooks);
+    case FirePolicy::fire: break;
+    }
+    return run_policy<scpack::minimize::Fire<double>>(std::move(backend), s, s.params, hooks);
+}
+
+// The quasistatic protocols (settings.protocol.run) from `start`, a packing as sc_jam writes
+// it (at rest): one Minimizer with the response tolerances, one series per protocol from the
+// same start. The jam's run and a --from run on its file take the same path, so they give the
+// same series bit for bit on one backend.
+template <class Policy, class Backend>
+Response respond_policy(Backend backend, Settings const& s,
+                        scpack::minimize::MinimizeParams<double, Policy> const& params,
+                        scpack::Packing<double> const& start)
+{
+    using M = scpack::minimize::Minimizer<Backend, double, Policy>;
+    auto const t0 = std::chrono::steady_clock::now();
+    Response r;
+    r.backend_name = backend.name();
+    r.device = backend.device();
+    scpack::Packing<double> p = start;
+    p.vel.clear();
+    p.angmom.clear();
+    M m(std::move(backend), p, scpack::protocol::response_minimize_params(params, s.protocol.residual_tol));
+    scpack::protocol::ResponseParams rp;
+    rp.steps = s.protocol.steps;
+    rp.dgamma = s.protocol.dgamma;
+    rp.both_signs = s.protocol.both_signs;
+    rp.max_steps_per_step = s.protocol.max_steps_per_step;
+    scpack::protocol::QuasistaticResponse<M> q(m, rp);
+    for (auto kind : s.protocol.run)
+        r.series.push_back(q.run(kind));
+    r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+template <class Backend> Response run_response(Backend backend, Settings const& s, scpack::Packing<double> const& start)
+{
+    if (s.policy == FirePolicy::fire2)
+        return respond_policy<scpack::minimize::Fire2<double>>(std::move(backend), s, s.params_fire2, start);
+    return respond_policy<scpack::minimize::Fire<double>>(std::move(backend), s, s.params, start);
 }
 
 } // namespace scjam

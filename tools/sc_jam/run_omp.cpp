@@ -14,4 +14,12 @@ Outcome run_omp(Settings const& s, Hooks const& h)
     return o;
 }
 
+Response respond_omp(Settings const& s, scpack::Packing<double> const& start)
+{
+    scpack::backends::OpenMP be(s.threads);
+    Response r = run_response(be, s, start);
+    r.threads = be.threads();
+    return r;
+}
+
 } // namespace scjam

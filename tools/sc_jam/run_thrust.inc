@@ -16,4 +16,12 @@ Outcome SCJAM_THRUST_RUN_NAME(Settings const& s, Hooks const& h)
     return o;
 }
 
+Response SCJAM_THRUST_RESPOND_NAME(Settings const& s, scpack::Packing<double> const& start)
+{
+    scpack::backends::Thrust be(s.threads);
+    Response r = run_response(be, s, start);
+    r.threads = be.threads();
+    return r;
+}
+
 } // namespace scjam

@@ -9,19 +9,34 @@
 
 #include "scpack/init/random_packing.hpp"
 #include "scpack/kernels/contacts.hpp"
+#include "scpack/minimize/fire2.hpp"
 #include "scpack/minimize/minimizer.hpp"
 #include "scpack/observables/contact_stats.hpp"
 #include "scpack/packing.hpp"
+#include "response.hpp"
 
 namespace scjam
 {
 
+// The Minimizer's policy (fire.policy), a template parameter chosen at run time (run.hpp).
+enum class FirePolicy
+{
+    fire,
+    fire2
+};
+
 // Every setting of one run, resolved (defaults filled in) and validated.
 struct Settings
 {
+    using Fire2MinimizeParams = scpack::minimize::MinimizeParams<double, scpack::minimize::Fire2<double>>;
+
     scpack::init::RandomPackingSpec scene{};
     double min_box_over_length = 3.0;
-    scpack::minimize::MinimizeParams<double> params{};
+    FirePolicy policy = FirePolicy::fire;
+    scpack::minimize::MinimizeParams<double> params{}; // FIRE's; the reference for the shared fields
+    // FIRE 2.0's: its own policy parameters; every other field mirrors `params` (set both
+    // through set_params, so that no field can be forgotten for one policy).
+    Fire2MinimizeParams params_fire2{};
     std::string output_path = "packing.h5";
     std::string checkpoint_path;          // empty: "<output>.ckpt"
     long long checkpoint_every_steps = 0; // 0: no checkpoints
@@ -29,6 +44,14 @@ struct Settings
     bool checkpoint_keep = false;
     std::string backend = "omp";
     int threads = 0; // 0: the backend's default
+    ProtocolSettings protocol{}; // quasistatic protocols after the jam (or on a --from packing)
+
+    // Apply f to the parameters of both policies (the fields they share).
+    template <class F> void set_params(F const& f)
+    {
+        f(params);
+        f(params_fire2);
+    }
 };
 
 // Minimiser state saved in a checkpoint, enough to continue bit-identically.

@@ -28,6 +28,8 @@
 #include <utility>
 #include <vector>
 
+#include "scpack/core/error.hpp"
+
 #if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
 #include <cooperative_groups.h>
 #include <cub/block/block_reduce.cuh>
@@ -321,6 +323,44 @@ inline void cuda_check(cudaError_t e, char const* what)
     if (e != cudaSuccess)
         throw std::runtime_error(std::string("scpack::backends::Thrust: ") + what + ": " + cudaGetErrorString(e));
 }
+
+// Before the first stream: without a GPU (or without a driver) the runtime's own error reads
+// "CUDA driver version is insufficient for CUDA runtime version", which hides the cause.
+inline void require_cuda_device()
+{
+    int count = 0;
+    cudaError_t const e = cudaGetDeviceCount(&count);
+    if (e == cudaSuccess && count > 0)
+        return;
+    cudaGetLastError(); // not sticky, but leave no error behind
+    std::string why = e == cudaSuccess ? "the driver reports 0 devices" : cudaGetErrorString(e);
+    if (e == cudaErrorInsufficientDriver)
+        why = "no NVIDIA driver, or one older than this build's CUDA " + std::to_string(CUDART_VERSION / 1000) + "." +
+              std::to_string(CUDART_VERSION % 1000 / 10);
+    throw Error("scpack::backends::Thrust: no CUDA GPU found (" + why + "); use a CPU backend");
+}
+
+// No OpenMP loops on CUDA: nothing to scope.
+struct OmpThreadScope
+{
+    explicit OmpThreadScope(int) {}
+};
+#else
+// Thrust's omp::par has no thread-count knob: its loops are plain `omp parallel for`, which
+// take the calling thread's nthreads ICV (OMP_NUM_THREADS, omp_set_num_threads). Each launch
+// sets it to the backend's count for its own duration, so the count holds without changing
+// what other OpenMP code in the process sees (another backend with other threads, say).
+class OmpThreadScope
+{
+  public:
+    explicit OmpThreadScope(int threads) : saved_(omp_get_max_threads()) { omp_set_num_threads(threads); }
+    ~OmpThreadScope() { omp_set_num_threads(saved_); }
+    OmpThreadScope(OmpThreadScope const&) = delete;
+    OmpThreadScope& operator=(OmpThreadScope const&) = delete;
+
+  private:
+    int saved_;
+};
 #endif
 
 class Thrust
@@ -328,12 +368,15 @@ class Thrust
   public:
     template <class T> using vector = thrust::device_vector<T>;
 
-    // threads: OpenMP threads of the OMP device system (ignored on CUDA).
+    // threads: OpenMP threads of every launch of the OMP device system; <= 0: OpenMP's
+    // default (OMP_NUM_THREADS, else the core count). Ignored on CUDA.
     // use_graphs: capture each batch of steps in a CUDA graph (CUDA only).
+    // Throws scpack::Error on CUDA when no GPU is visible.
     explicit Thrust(int threads = 0, bool use_graphs = true) : res_(std::make_shared<Resources>())
     {
 #if SCPACK_THRUST_CUDA
         (void)threads;
+        require_cuda_device();
         res_->use_graphs = use_graphs;
         cuda_check(cudaStreamCreate(&res_->stream), "cudaStreamCreate");
 #else
@@ -382,16 +425,19 @@ class Thrust
     template <class T> void resize(vector<T>& v, std::size_t n) const
     {
         synchronize();
+        [[maybe_unused]] auto const scope = thread_scope();
         v.resize(n);
     }
     template <class T> void upload(std::vector<T> const& src, vector<T>& dst) const
     {
         synchronize();
+        [[maybe_unused]] auto const scope = thread_scope();
         dst = src;
     }
     template <class T> void download(vector<T> const& src, std::vector<T>& dst) const
     {
         synchronize();
+        [[maybe_unused]] auto const scope = thread_scope();
         dst.resize(src.size());
         thrust::copy(src.begin(), src.end(), dst.begin());
     }
@@ -399,6 +445,7 @@ class Thrust
     {
         if (dst.size() != src.size())
             resize(dst, src.size());
+        [[maybe_unused]] auto const scope = thread_scope();
         thrust::copy(policy(), src.begin(), src.end(), dst.begin());
     }
 
@@ -445,6 +492,7 @@ class Thrust
             return;
         }
 #endif
+        [[maybe_unused]] auto const scope = thread_scope();
         thrust::for_each_n(policy(), thrust::counting_iterator<int>(0), static_cast<long long>(n), f);
     }
 
@@ -539,6 +587,7 @@ class Thrust
                                              res_->stream),
                    "cub reduce");
 #else
+        [[maybe_unused]] auto const scope = thread_scope();
         *out = thrust::transform_reduce(policy(), thrust::counting_iterator<int>(0),
                                         thrust::counting_iterator<int>(static_cast<int>(n)), f, init, op);
 #endif
@@ -788,6 +837,9 @@ class Thrust
     }
 
   private:
+    // Held for the duration of each launch that may reach an OpenMP loop (see OmpThreadScope).
+    OmpThreadScope thread_scope() const { return OmpThreadScope(threads()); }
+
 #if SCPACK_THRUST_CUDA
     struct Resources;
     // Set a switch that changes which kernels a step launches: cached graphs were captured

@@ -2,7 +2,7 @@
 // Harmonic (Cundall-Strack normal) contact between spherocylinders.
 //
 //   delta_ij = d_ij - |r_ij| > 0,  d_ij = (d_i + d_j) / 2
-//   f_ij     = (k_n delta_ij - c_n v^n_ij) n_ij        force on i, repulsive (SPEC section 2;
+//   f_ij     = (k_n delta_ij - c_n v^n_ij) n_ij        force on i, repulsive (docs/conventions.md, "Force, torque and energy";
 //                                                      the paper's printed minus is a slip)
 //   E_ij     = k_n delta_ij^2 / 2
 //   tau_i    = (s_i u_i) x f_ij                         torque on i about its centre

@@ -1,5 +1,5 @@
 #pragma once
-// Geometry of one contact between rods i and j in the periodic box (SPEC section 2).
+// Geometry of one contact between rods i and j in the periodic box (docs/conventions.md, "Contact geometry").
 //
 // The pair is always evaluated in canonical order (lower index first) and mirrored for the
 // other participant. Both threads of a full neighbour list thus compute bit-identical

@@ -1,7 +1,7 @@
 #pragma once
 // Closest approach of two spherocylinder backbones, exact and with the near-parallel blend.
 //
-// Backbone points p_i(s) = R_i + s u_i with s in [-h_i, h_i], h_i = l_i / 2 (SPEC section 2).
+// Backbone points p_i(s) = R_i + s u_i with s in [-h_i, h_i], h_i = l_i / 2 (docs/conventions.md, "Contact geometry").
 // Given r0 = R_i - R_j (already the minimum image) the separation is
 //     r(s, t) = r0 + s u_i - t u_j,
 // and the exact contact location (s*, t*) minimises |r(s, t)| over the rectangle.
@@ -16,7 +16,7 @@
 // centre (s_c, t_c) of the overlap of the two segments projected on each other's axis. For
 // theta = arccos|u_i.u_j| below a threshold, the location used is the blend
 //     (s, t) = w (s*, t*) + (1 - w) (s_c, t_c),
-// so the force is continuous in orientation. The blend is not conservative (SPEC section 2).
+// so the force is continuous in orientation. The blend is not conservative (docs/conventions.md, "Contact geometry").
 
 #include <cmath>
 

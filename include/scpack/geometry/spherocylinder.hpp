@@ -1,6 +1,6 @@
 #pragma once
 // Shape properties of one spherocylinder (SC): a cylinder of length l and diameter d capped by
-// two hemispheres of diameter d (SPEC section 1). All functions are host/device.
+// two hemispheres of diameter d (docs/conventions.md, "Particles"). All functions are host/device.
 
 #include "scpack/core/macros.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Random initial configuration (SPEC section 5): uniform centres, orientations uniform on the
+// Random initial configuration (docs/conventions.md, "Random start"): uniform centres, orientations uniform on the
 // sphere, the paper's bidisperse mixture, box edge from the target volume fraction. Overlaps
 // are allowed (soft particles). The generator is splitmix64 with our own uniform map, so the
 // same seed gives the same start on every platform and compiler.

@@ -1,6 +1,6 @@
 #pragma once
 // Minimizer<Backend, Real, Policy>: owns the device arrays of one packing, runs the FIRE step
-// pipeline on a backend, and applies the stopping rules (SPEC section 3).
+// pipeline on a backend, and applies the stopping rules (docs/conventions.md, "Stopping rules and statuses").
 //
 // One step is a fixed sequence of backend launches with no host decision in it:
 //   Drift -> BinRods -> SortCells -> BuildVerlet -> PairForces(+kick) -> reduce, then Decide

@@ -1,5 +1,5 @@
 #pragma once
-// Outcome of a minimisation and the numbers every packing records (SPEC section 3).
+// Outcome of a minimisation and the numbers every packing records (docs/conventions.md, "Stopping rules and statuses").
 
 #include <string>
 

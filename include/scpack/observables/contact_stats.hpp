@@ -1,5 +1,5 @@
 #pragma once
-// Observables of one packing from its contact list (SPEC section 4). Host code, run once per
+// Observables of one packing from its contact list (docs/conventions.md, "Observables of one packing"). Host code, run once per
 // packing. Contacts are the i < j records of kernels::ContactRecord.
 //
 //   N_r  rattlers: rods without contacts (the paper's rule)

@@ -25,6 +25,7 @@
 
 #include "scpack/analysis/strain_point.hpp"
 #include "scpack/box/deformation.hpp"
+#include "scpack/core/error.hpp"
 #include "scpack/minimize/status.hpp"
 #include "scpack/observables/contact_stats.hpp"
 

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# sc_jam's quasistatic protocols end to end: jam + bulk,shear in one run; --from on the written
+# packing gives the same series and fits bit for bit (same backend and threads) and leaves the
+# input untouched; bad --from inputs exit 2 with a message naming the file and write nothing.
+set -u
+sc_jam=$1 work=$2
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+# the C1 weight: this scene's linear blend floors above the response tolerance (docs/moduli.md)
+printf '{"scene":{"n":128,"alpha":2,"large_fraction":0,"phi":0.75},"contact":{"near_parallel_rule":"smooth_theta"}}' > cfg.json
+
+"$sc_jam" cfg.json --protocol bulk,shear -o jam.h5 -t 1 > jam.txt 2>&1 || fail "jam + protocols exit $? ($(cat jam.txt))"
+grep -q "bulk: K " jam.txt || fail "summary lacks K: $(cat jam.txt)"
+grep -q "shear: mu " jam.txt || fail "summary lacks mu"
+for d in bulk/K bulk/K_err bulk/K_s bulk/K_s_err bulk/n_fit bulk/p bulk/P shear/mu shear/mu_err shear/mu_s shear/sigma shear/strain; do
+  h5ls "jam.h5/response/$d" > /dev/null 2>&1 || fail "jam.h5 lacks /response/$d"
+done
+sum_before=$(md5sum jam.h5)
+"$sc_jam" --from jam.h5 --protocol bulk,shear -o from.h5 -t 1 --json > from.json 2> from.err || fail "--from exit $? ($(cat from.err))"
+[[ "$(md5sum jam.h5)" == "$sum_before" ]] || fail "--from modified its input"
+grep -q '"K":' from.json || fail "--from summary lacks K: $(cat from.json)"
+for g in bulk shear; do
+  for d in strain p p_s sigma sigma_s P P_side z z_s N_c made broken steps status residual_force; do
+    h5diff jam.h5 from.h5 "/response/$g/$d" "/response/$g/$d" > /dev/null || fail "/response/$g/$d differs between the run and --from"
+  done
+done
+for d in bulk/K bulk/K_err bulk/K_s shear/mu shear/mu_err shear/mu_s; do
+  h5diff jam.h5 from.h5 "/response/$d" "/response/$d" > /dev/null || fail "/response/$d differs between the run and --from"
+done
+# the packing itself is the input's
+h5diff jam.h5 from.h5 /particles /particles > /dev/null || fail "--from output's /particles differ from the input's"
+
+# bad input: exit 2, one line naming the cause, nothing written
+expect_bad() { # NAME EXPECTED-SUBSTRING ARGS...
+  local name=$1 want=$2; shift 2
+  rm -f out.h5
+  "$sc_jam" "$@" -o out.h5 -t 1 > bad.out 2> bad.err; local rc=$?
+  if [[ $rc -ne 2 ]]; then fail "$name: exit $rc, expected 2 ($(cat bad.err))"
+  elif ! grep -q -- "$want" bad.err; then fail "$name: message '$(cat bad.err)' lacks '$want'"
+  elif [[ -e out.h5 ]] || ls -A | grep -q '^\.out\.h5\.tmp'; then fail "$name: wrote a file"
+  else echo "ok   $name -> $(cat bad.err)"; fi
+}
+expect_bad "missing file" "no such file" --from nothing.h5 --protocol bulk
+head -c 3000 jam.h5 > truncated.h5
+expect_bad "truncated file" "truncated.h5: cannot be opened" --from truncated.h5 --protocol bulk
+h5copy -i jam.h5 -o foreign.h5 -s /particles -d /particles > /dev/null 2>&1
+expect_bad "foreign HDF5 file" "not a file sc_jam wrote" --from foreign.h5 --protocol bulk
+printf 'not hdf5 at all\n' > text.h5
+expect_bad "not HDF5" "not an HDF5 file" --from text.h5 --protocol bulk
+"$sc_jam" cfg.json -o ck.h5 -t 1 --quiet --max-steps 1000 > /dev/null 2>&1
+printf '{"scene":{"n":128,"alpha":2,"large_fraction":0,"phi":0.75},"checkpoint":{"every_steps":500,"keep":true},"output":{"path":"ck.h5"}}' > ck.json
+"$sc_jam" ck.json -t 1 --quiet --max-steps 1000 > /dev/null 2>&1
+[[ -f ck.h5.ckpt ]] || fail "no checkpoint to test with"
+expect_bad "a checkpoint" "checkpoint, not a packing" --from ck.h5.ckpt --protocol bulk
+expect_bad "unknown protocol" "--protocol" --from jam.h5 --protocol bulk,stretch
+printf '{"protocol":{"dgamma":-1e-5}}' > neg.json
+expect_bad "negative dgamma" "protocol.dgamma" --from jam.h5 --protocol shear neg.json
+printf '{"scene":{"n":64}}' > scene.json
+expect_bad "a scene section with --from" "only the protocol" --from jam.h5 --protocol shear scene.json
+expect_bad "no protocol" "needs --protocol" --from ck.h5 # (jam.h5 stores protocol.run: --from reuses it)
+rm -f out.h5; "$sc_jam" --from jam.h5 --protocol bulk -o jam.h5 > bad.out 2> bad.err; rc=$?
+[[ $rc -eq 2 && "$(md5sum jam.h5)" == "$sum_before" ]] || fail "--output onto the --from file: exit $rc, input changed?"
+echo "$fails failures"
+[[ $fails -eq 0 ]]

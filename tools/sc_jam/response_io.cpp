@@ -1,0 +1,222 @@
+#include "response_io.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "h5util.hpp"
+
+namespace scjam
+{
+namespace
+{
+
+using h5::Handle;
+using scpack::box::Deformation;
+
+template <class Get> std::vector<double> column(scpack::protocol::ResponseSeries const& s, Get get)
+{
+    std::vector<double> v;
+    for (auto const& st : s.steps)
+        v.push_back(get(st));
+    return v;
+}
+
+template <class Get> std::vector<long long> column_ll(scpack::protocol::ResponseSeries const& s, Get get)
+{
+    std::vector<long long> v;
+    for (auto const& st : s.steps)
+        v.push_back(get(st));
+    return v;
+}
+
+void write_tensor(hid_t g, std::string const& name, scpack::protocol::ResponseSeries const& s, bool side)
+{
+    std::vector<double> v;
+    for (auto const& st : s.steps)
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b)
+                v.push_back(side ? st.P_side[a][b] : st.P[a][b]);
+    h5::write(g, name, v.data(), {hsize_t(s.steps.size()), 3, 3});
+}
+
+void write_series(hid_t parent, scpack::protocol::ResponseSeries const& s, ProtocolSettings const& p)
+{
+    bool const bulk = s.kind == Deformation::bulk;
+    Handle g = h5::create_group(parent, scpack::box::to_string(s.kind));
+    h5::attr<double>(g, "dgamma", s.dgamma);
+    h5::attr<int>(g, "steps", p.steps);
+    h5::attr<int>(g, "both_signs", p.both_signs ? 1 : 0);
+    h5::attr<double>(g, "residual_tol", p.residual_tol);
+    h5::attr_string(g, "strain_definition",
+                    bulk ? "gamma = k dgamma after k steps of dV/V = -dgamma" : "gamma = k dgamma after k steps of x += dgamma y");
+    h5::write(g, "strain", column(s, [](auto const& t) { return t.strain; }));
+    h5::write(g, "p", column(s, [](auto const& t) { return t.p; }));
+    h5::write(g, "p_s", column(s, [](auto const& t) { return t.p_s; }));
+    h5::write(g, "sigma", column(s, [](auto const& t) { return t.sigma; }));
+    h5::write(g, "sigma_s", column(s, [](auto const& t) { return t.sigma_s; }));
+    write_tensor(g, "P", s, false);
+    write_tensor(g, "P_side", s, true);
+    h5::write(g, "z", column(s, [](auto const& t) { return t.z; }));
+    h5::write(g, "z_e", column(s, [](auto const& t) { return t.z_e; }));
+    h5::write(g, "z_s", column(s, [](auto const& t) { return t.z_s; }));
+    h5::write(g, "f", column(s, [](auto const& t) { return t.f; }));
+    h5::write(g, "dz", column(s, [](auto const& t) { return t.dz; }));
+    h5::write(g, "E", column(s, [](auto const& t) { return t.energy; }));
+    h5::write(g, "volume", column(s, [](auto const& t) { return t.volume; }));
+    h5::write(g, "edge", column(s, [](auto const& t) { return t.edge; }));
+    h5::write(g, "box_strain", column(s, [](auto const& t) { return t.box_strain; }));
+    h5::write(g, "N_c", column_ll(s, [](auto const& t) { return t.contacts; }));
+    h5::write(g, "made", column_ll(s, [](auto const& t) { return t.made; }));
+    h5::write(g, "broken", column_ll(s, [](auto const& t) { return t.broken; }));
+    h5::write(g, "steps", column_ll(s, [](auto const& t) { return t.fire_steps; }));
+    h5::write(g, "residual_force", column(s, [](auto const& t) { return t.residual_force; }));
+    h5::write(g, "residual_torque", column(s, [](auto const& t) { return t.residual_torque; }));
+    std::vector<int> status, branch(s.branch.begin(), s.branch.end());
+    for (auto const& t : s.steps)
+        status.push_back(int(t.status));
+    h5::write(g, "status", status);
+    h5::attr_string(g, "status_codes", "0 converged, 1 unjammed, 2 not_converged, 3 stalled, 4 diverged");
+    h5::write(g, "branch", branch);
+    h5::write_scalar<long long>(g, "fire_steps", s.fire_steps);
+    h5::write_scalar(g, "wall_seconds", s.wall_seconds);
+
+    auto const fit = fit_series(s);
+    std::string const m = bulk ? "K" : "mu";
+    h5::write_scalar(g, m, fit.modulus);
+    h5::write_scalar(g, m + "_err", fit.modulus_err);
+    h5::write_scalar(g, m + "_s", fit.side);
+    h5::write_scalar(g, m + "_s_err", fit.side_err);
+    h5::write_scalar(g, "r2", fit.r2);
+    h5::write_scalar(g, "r2_s", fit.r2_side);
+    h5::write_scalar<int>(g, "n_fit", fit.n_fit);
+    h5::write_scalar<int>(g, "rearranged", fit.first_rearranged);
+    h5::attr_string(g, "fit", fit.note);
+}
+
+void require(bool ok, std::string const& path, std::string const& what)
+{
+    if (!ok)
+        throw h5::Error(path + ": " + what);
+}
+
+} // namespace
+
+scpack::analysis::ModulusFit fit_series(scpack::protocol::ResponseSeries const& s)
+{
+    return scpack::analysis::fit_modulus(scpack::protocol::strain_points(s));
+}
+
+void write_response(hid_t file, Response const& r, ProtocolSettings const& p)
+{
+    Handle g = h5::create_group(file, "response");
+    h5::attr_string(g, "backend", r.backend_name);
+    h5::attr_string(g, "device", r.device);
+    h5::attr<int>(g, "threads", r.threads);
+    h5::attr<double>(g, "wall_seconds", r.wall_seconds);
+    for (auto const& s : r.series)
+        write_series(g, s, p);
+}
+
+PackingFile read_packing_file(std::string const& path)
+{
+    h5::quiet();
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    require(fs::is_regular_file(path, ec), path, "no such file");
+    require(H5Fis_hdf5(path.c_str()) > 0, path, "not an HDF5 file (or truncated)");
+    hid_t const id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    require(id >= 0, path, "cannot be opened as HDF5 (truncated or damaged)");
+    Handle f(id, H5Fclose, "open " + path);
+    require(H5Aexists(f, "format") > 0, path, "no 'format' attribute: not a file sc_jam wrote");
+    std::string const format = h5::read_attr_string(f, "/", "format");
+    require(format != "scpack-checkpoint", path, "a checkpoint, not a packing (continue it with --resume)");
+    require(format == "scpack-packing", path, "format '" + format + "' is not scpack-packing");
+    int const version = h5::read_attr<int>(f, "/", "format_version");
+    require(version == 1, path, "format_version " + std::to_string(version) + " (this sc_jam reads 1)");
+    auto read_dataset = [&](std::string const& name, std::size_t width, std::size_t n_expect) {
+        require(h5::exists(f, name), path, "missing dataset " + name);
+        std::vector<hsize_t> dims;
+        std::vector<double> v;
+        try
+        {
+            v = h5::read<double>(f, name, &dims);
+        }
+        catch (std::exception const& e)
+        {
+            throw h5::Error(path + ": " + name + ": " + e.what());
+        }
+        // width 0: a scalar; 1: a vector; more: a matrix with that many columns
+        bool const shape_ok = width == 0   ? dims.empty()
+                              : width == 1 ? dims.size() == 1
+                                           : dims.size() == 2 && dims[1] == width;
+        require(shape_ok, path, name + ": wrong shape");
+        if (width > 0 && n_expect > 0 && dims[0] != n_expect)
+            throw h5::Error(path + ": " + name + ": " + std::to_string(dims[0]) + " rows, expected " +
+                            std::to_string(n_expect));
+        for (double x : v)
+            require(std::isfinite(x), path, name + ": a non-finite value");
+        return v;
+    };
+    PackingFile out;
+    auto& p = out.packing;
+    auto const pos = read_dataset("/particles/position", 3, 0);
+    std::size_t const n = pos.size() / 3;
+    require(n >= 2, path, "/particles/position: fewer than 2 rods");
+    auto const q = read_dataset("/particles/quaternion", 4, n);
+    p.diam = read_dataset("/particles/diameter", 1, n);
+    p.length = read_dataset("/particles/length", 1, n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        p.pos.push_back({pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]});
+        p.quat.push_back({q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]});
+        double const qn = std::sqrt(q[4 * i] * q[4 * i] + q[4 * i + 1] * q[4 * i + 1] + q[4 * i + 2] * q[4 * i + 2] +
+                                    q[4 * i + 3] * q[4 * i + 3]);
+        require(std::abs(qn - 1) < 1e-6, path, "/particles/quaternion: row " + std::to_string(i) + " is not a unit quaternion");
+        require(p.diam[i] > 0 && p.length[i] >= 0, path, "/particles/diameter or length: row " + std::to_string(i) + " not positive");
+    }
+    auto const edge = read_dataset("/box/edge", 0, 0), strain = read_dataset("/box/shear_strain", 0, 0);
+    require(edge[0] > 0, path, "/box/edge: must be > 0");
+    p.box.edge = edge[0];
+    p.box.strain = strain[0];
+    require(h5::exists(f, "/config/resolved"), path, "missing dataset /config/resolved");
+    out.config_resolved = h5::read_string(f, "/config/resolved");
+    out.config_given = h5::exists(f, "/config/given") ? h5::read_string(f, "/config/given") : "{}";
+    return out;
+}
+
+void write_response_copy(std::string const& input, std::string const& output, Response const& r,
+                         ProtocolSettings const& p, std::string const& command_line)
+{
+    namespace fs = std::filesystem;
+    h5::quiet();
+    fs::path const target(output);
+    fs::path dir = target.parent_path();
+    if (dir.empty())
+        dir = ".";
+    fs::path const tmp = dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+    try
+    {
+        fs::copy_file(input, tmp, fs::copy_options::overwrite_existing);
+        {
+            Handle f(H5Fopen(tmp.string().c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, "open the copy of " + input);
+            if (h5::exists(f, "response"))
+                h5::check(H5Ldelete(f, "response", H5P_DEFAULT), "replace /response");
+            write_response(f, r, p);
+            Handle g = h5::open_group(f, "response");
+            h5::attr_string(g, "from", input);
+            h5::attr_string(g, "command_line", command_line);
+            h5::check(H5Fflush(f, H5F_SCOPE_GLOBAL), "flush");
+        }
+        fs::rename(tmp, target);
+    }
+    catch (...)
+    {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw;
+    }
+}
+
+} // namespace scjam
