@@ -87,3 +87,8 @@ endif()
 if(SCPACK_ENABLE_TOOLS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
   add_subdirectory(tools)
 endif()
+
+# sc_analyze on hand-made, planted and bad files, and on sc_jam's output
+if(SCPACK_ENABLE_TOOLS)
+  add_subdirectory(analyze)
+endif()

@@ -1,0 +1,50 @@
+#pragma once
+// One packing file as sc_analyze needs it: the raw arrays, read from sc_jam's layout (README,
+// "HDF5 layout") and checked (format, shapes, types, finite values, index ranges). Nothing is
+// computed here; packing_stats.hpp recomputes the observables from these arrays.
+
+#include <cstddef>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace scanalyze
+{
+
+// What() is one line: "PATH: DATASET: why" (or "PATH: why" for the file as a whole).
+struct ReadError : std::runtime_error
+{
+    using std::runtime_error::runtime_error;
+};
+
+// One /response/<kind> group: the series the modulus fit needs, and the file's own fit.
+struct ResponseSeries
+{
+    std::vector<double> strain, stress, stress_side; // p, p_s (bulk) or sigma, sigma_s (shear)
+    std::vector<int> branch;                         // +1 / -1, 0 the start
+    std::vector<long long> broken;                   // contacts broken since the step before
+    int unconverged_steps = 0;                       // steps whose status is not 0 (converged)
+    std::optional<double> stored_modulus, stored_modulus_err, stored_side, stored_side_err;
+};
+
+struct PackingFile
+{
+    std::string path;
+    std::string status, message; // /run attributes
+    std::size_t n = 0;           // rods
+    std::vector<double> diameter, length;
+    double edge = 0; // cubic box edge; V = edge^3
+    // model-geometry contacts, each pair once; force and com_sep are (M, 3) row-major
+    std::vector<int> ci, cj, end_i, end_j;
+    std::vector<double> overlap, force, com_sep;
+    std::optional<double> config_alpha; // scene.alpha of /config/resolved
+    std::string config_note;            // why config_alpha is absent
+    std::optional<double> file_z, file_p; // /observables/z, /observables/p (for the cross-check)
+    std::optional<ResponseSeries> bulk, shear;
+};
+
+// Throws ReadError for anything that is not a complete, finite scpack-packing file.
+PackingFile read_packing_file(std::string const& path);
+
+} // namespace scanalyze

@@ -1,0 +1,143 @@
+#include "packing_stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "scpack/geometry/spherocylinder.hpp"
+
+namespace scanalyze
+{
+namespace
+{
+
+// Median of l_i / d_i: the aspect ratio when the config does not say it.
+double median_aspect_ratio(PackingFile const& p)
+{
+    std::vector<double> r(p.n);
+    for (std::size_t i = 0; i < p.n; ++i)
+        r[i] = p.length[i] / p.diameter[i];
+    std::sort(r.begin(), r.end());
+    std::size_t const h = r.size() / 2;
+    return r.size() % 2 ? r[h] : 0.5 * (r[h - 1] + r[h]);
+}
+
+void count_contacts(PackingFile const& p, PackingStats& s)
+{
+    std::vector<int> degree(p.n, 0), plus_end(p.n, 0), minus_end(p.n, 0);
+    long long end_incidences = 0;
+    for (std::size_t k = 0; k < p.ci.size(); ++k)
+    {
+        int const ends[2] = {p.end_i[k], p.end_j[k]}, rods[2] = {p.ci[k], p.cj[k]};
+        for (int a = 0; a < 2; ++a)
+        {
+            degree[rods[a]] += 1;
+            if (ends[a] == 0)
+                continue;
+            ++end_incidences;
+            (ends[a] > 0 ? plus_end : minus_end)[rods[a]] += 1;
+        }
+    }
+    s.n = (long long)p.n;
+    s.n_c = (long long)p.ci.size();
+    for (std::size_t i = 0; i < p.n; ++i)
+    {
+        s.n_r += degree[i] == 0;
+        s.n_ec += plus_end[i] > 0 && minus_end[i] > 0;
+    }
+    double const active = double(s.n - s.n_r);
+    if (active > 0) // with no non-rattler z, z_e, z_s, f stay 0 (the convention)
+    {
+        s.z = 2.0 * double(s.n_c) / active;
+        s.z_e = double(end_incidences) / active;
+        s.z_s = s.z - s.z_e;
+        s.f = double(s.n_ec) / active;
+    }
+    s.z_c = 8.0 + 2.0 * s.f;
+    s.dz = s.z - s.z_c;
+}
+
+// P_ab = (1/V) sum f^a R^b, and its side-contact part (end_i == end_j == 0).
+void pressure(PackingFile const& p, PackingStats& s)
+{
+    double sum_d2 = 0;
+    for (std::size_t k = 0; k < p.ci.size(); ++k)
+    {
+        bool const side = p.end_i[k] == 0 && p.end_j[k] == 0;
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b)
+            {
+                double const v = p.force[3 * k + a] * p.com_sep[3 * k + b] / s.volume;
+                s.P[a][b] += v;
+                if (side)
+                    s.P_side[a][b] += v;
+            }
+        sum_d2 += p.overlap[k] * p.overlap[k];
+    }
+    s.p = (s.P[0][0] + s.P[1][1] + s.P[2][2]) / 3.0;
+    s.p_s = (s.P_side[0][0] + s.P_side[1][1] + s.P_side[2][2]) / 3.0;
+    s.sigma = -s.P[0][1];
+    s.sigma_s = -s.P_side[0][1];
+    s.mean_sq_overlap = s.n_c > 0 ? sum_d2 / double(s.n_c) : 0.0;
+}
+
+std::optional<ModulusResult> refit(std::optional<ResponseSeries> const& series)
+{
+    if (!series)
+        return std::nullopt;
+    std::vector<scpack::analysis::StrainPoint> pts;
+    for (std::size_t k = 0; k < series->strain.size(); ++k)
+        pts.push_back({series->strain[k], series->stress[k], series->stress_side[k], series->branch[k], series->broken[k]});
+    ModulusResult m;
+    try
+    {
+        m.fit = scpack::analysis::fit_modulus(pts);
+    }
+    catch (std::exception const& e) // e.g. every strain equal: no line through the points
+    {
+        m.fit.note = std::string("no fit: ") + e.what();
+    }
+    m.points = int(pts.size());
+    m.unconverged_steps = series->unconverged_steps;
+    m.stored_modulus = series->stored_modulus;
+    m.stored_modulus_err = series->stored_modulus_err;
+    return m;
+}
+
+} // namespace
+
+double rel_diff(double a, double b)
+{
+    double const scale = std::max(std::abs(a), std::abs(b));
+    return scale > 0 ? std::abs(a - b) / scale : 0.0;
+}
+
+PackingStats compute_stats(PackingFile const& p)
+{
+    PackingStats s;
+    s.path = p.path;
+    s.status = p.status;
+    if (p.config_alpha)
+        s.alpha = *p.config_alpha, s.alpha_source = "config";
+    else
+        s.alpha = median_aspect_ratio(p), s.alpha_source = "median l/d";
+    s.edge = p.edge;
+    s.volume = p.edge * p.edge * p.edge;
+    double solid = 0;
+    for (std::size_t i = 0; i < p.n; ++i)
+        solid += scpack::geometry::sc_volume(p.diameter[i], p.length[i]);
+    s.phi = solid / s.volume;
+    count_contacts(p, s);
+    pressure(p, s);
+    s.bulk = refit(p.bulk);
+    s.shear = refit(p.shear);
+    s.file_z = p.file_z;
+    s.file_p = p.file_p;
+    if (s.file_z)
+        s.z_rel_diff = rel_diff(s.z, *s.file_z);
+    if (s.file_p)
+        s.p_rel_diff = rel_diff(s.p, *s.file_p);
+    return s;
+}
+
+} // namespace scanalyze

@@ -1,0 +1,46 @@
+#pragma once
+// The observables of one packing, recomputed from its stored contacts and rods (the
+// definitions of docs/conventions.md, "Observables of one packing"), its moduli refitted from
+// the stored response series, and the cross-check against the file's own /observables.
+
+#include <optional>
+#include <string>
+
+#include "packing_file.hpp"
+#include "scpack/analysis/modulus_fit.hpp"
+
+namespace scanalyze
+{
+
+struct ModulusResult
+{
+    scpack::analysis::ModulusFit fit; // K, K_s (bulk) or mu, mu_s (shear), with errors
+    int points = 0;                   // steps in the stored series
+    int unconverged_steps = 0;        // steps whose minimisation did not converge
+    std::optional<double> stored_modulus, stored_modulus_err; // the file's own fit
+};
+
+struct PackingStats
+{
+    std::string path, status;
+    double alpha = 0;
+    std::string alpha_source; // "config" (scene.alpha) or "median l/d"
+    long long n = 0, n_c = 0, n_r = 0, n_ec = 0;
+    double z = 0, z_e = 0, z_s = 0, f = 0, z_c = 0, dz = 0;
+    double P[3][3] = {}, P_side[3][3] = {};
+    double p = 0, p_s = 0, sigma = 0, sigma_s = 0;
+    double mean_sq_overlap = 0, phi = 0, volume = 0, edge = 0;
+    std::optional<ModulusResult> bulk, shear;
+    // cross-check with /observables (absent when the file has none)
+    std::optional<double> file_z, file_p;
+    double z_rel_diff = 0, p_rel_diff = 0;
+};
+
+PackingStats compute_stats(PackingFile const& file);
+
+// Relative tolerance of the cross-check with /observables/z and /observables/p.
+inline constexpr double cross_check_tol = 1e-9;
+// |a - b| / max(|a|, |b|), 0 when both are 0.
+double rel_diff(double a, double b);
+
+} // namespace scanalyze

@@ -1,0 +1,184 @@
+#include "report.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "scpack/version.hpp"
+
+namespace scanalyze
+{
+namespace
+{
+
+using nlohmann::json;
+
+// JSON has no NaN or infinity: a number that is not finite is written as null.
+json num(double v) { return std::isfinite(v) ? json(v == 0 ? 0.0 : v) : json(nullptr); } // -0 as 0
+json num(std::optional<double> const& v) { return v ? num(*v) : json(nullptr); }
+
+json tensor(double const (&t)[3][3])
+{
+    json j = json::array();
+    for (auto const& row : t)
+        j.push_back({num(row[0]), num(row[1]), num(row[2])});
+    return j;
+}
+
+json modulus(std::optional<ModulusResult> const& m, std::string const& name)
+{
+    if (!m)
+        return nullptr;
+    auto const& f = m->fit;
+    return {{name, num(f.modulus)},
+            {name + "_err", num(f.modulus_err)},
+            {name + "_s", num(f.side)},
+            {name + "_s_err", num(f.side_err)},
+            {"r2", num(f.r2)},
+            {"r2_s", num(f.r2_side)},
+            {"n_fit", f.n_fit},
+            {"points", m->points},
+            {"first_rearranged", f.first_rearranged},
+            {"rearranged", f.rearranged},
+            {"note", f.note},
+            {"unconverged_steps", m->unconverged_steps},
+            {"stored_" + name, num(m->stored_modulus)},
+            {"stored_" + name + "_err", num(m->stored_modulus_err)}};
+}
+
+json packing(PackingStats const& s)
+{
+    json j = {{"path", s.path},
+              {"status", s.status},
+              {"alpha", num(s.alpha)},
+              {"alpha_source", s.alpha_source},
+              {"N", s.n},
+              {"N_c", s.n_c},
+              {"N_r", s.n_r},
+              {"z", num(s.z)},
+              {"z_e", num(s.z_e)},
+              {"z_s", num(s.z_s)},
+              {"N_ec", s.n_ec},
+              {"f", num(s.f)},
+              {"z_c", num(s.z_c)},
+              {"dz", num(s.dz)},
+              {"P", tensor(s.P)},
+              {"P_side", tensor(s.P_side)},
+              {"p", num(s.p)},
+              {"p_s", num(s.p_s)},
+              {"sigma", num(s.sigma)},
+              {"sigma_s", num(s.sigma_s)},
+              {"mean_sq_overlap", num(s.mean_sq_overlap)},
+              {"phi", num(s.phi)},
+              {"volume", num(s.volume)},
+              {"edge", num(s.edge)},
+              {"bulk", modulus(s.bulk, "K")},
+              {"shear", modulus(s.shear, "mu")}};
+    if (s.file_z || s.file_p)
+        j["cross_check"] = {{"z_file", num(s.file_z)},
+                            {"p_file", num(s.file_p)},
+                            {"z_rel_diff", s.file_z ? num(s.z_rel_diff) : json(nullptr)},
+                            {"p_rel_diff", s.file_p ? num(s.p_rel_diff) : json(nullptr)},
+                            {"tolerance", cross_check_tol},
+                            {"ok", s.z_rel_diff <= cross_check_tol && s.p_rel_diff <= cross_check_tol}};
+    else
+        j["cross_check"] = nullptr;
+    return j;
+}
+
+json f0_fit(FitOver const& f)
+{
+    if (!f.line)
+        return {{"f0", nullptr}, {"reason", f.reason}, {"paths", f.paths}};
+    auto const& l = *f.line;
+    return {{"f0", num(l.intercept)}, {"f0_err", num(l.intercept_err)}, {"slope", num(l.slope)},
+            {"slope_err", num(l.slope_err)}, {"r2", num(l.r2)}, {"n", l.points}, {"paths", f.paths}};
+}
+
+// log y = log A + e log x: the exponent (sign chosen by the caller), A = exp(intercept) and its
+// first-order error A * intercept_err.
+json power_law(FitOver const& f, std::string const& exponent, double sign)
+{
+    if (!f.line)
+        return {{exponent, nullptr}, {"reason", f.reason}, {"paths", f.paths}};
+    auto const& l = *f.line;
+    double const a = std::exp(l.intercept);
+    return {{exponent, num(sign * l.slope)}, {exponent + "_err", num(l.slope_err)}, {"prefactor", num(a)},
+            {"prefactor_err", num(a * l.intercept_err)}, {"log_prefactor", num(l.intercept)},
+            {"log_prefactor_err", num(l.intercept_err)}, {"r2", num(l.r2)}, {"n", l.points}, {"paths", f.paths}};
+}
+
+json group(AlphaGroup const& g, std::vector<PackingStats> const& ps)
+{
+    json paths = json::array();
+    for (std::size_t k : g.members)
+        paths.push_back(ps[k].path);
+    auto const& e = g.end_fraction;
+    return {{"alpha", num(g.alpha)},
+            {"n_packings", g.members.size()},
+            {"paths", paths},
+            {"f0", f0_fit(g.f0)},
+            {"pressure_power_law", power_law(g.power_law, "t", 1.0)},
+            {"end_fraction", {{"mean", num(e.mean)}, {"err", num(e.err)}, {"n", e.paths.size()},
+                              {"baseline", num(e.baseline)}, {"paths", e.paths}}}};
+}
+
+} // namespace
+
+json to_json(Analysis const& a)
+{
+    json skipped = json::array();
+    for (auto const& s : a.skipped)
+        skipped.push_back({{"path", s.path}, {"reason", s.reason}});
+    json packings = json::array(), groups = json::array();
+    for (auto const& p : a.packings)
+        packings.push_back(packing(p));
+    for (auto const& g : a.groups)
+        groups.push_back(group(g, a.packings));
+    json across = power_law(a.across.f0_law, "x", -1.0);
+    across["alphas"] = a.across.alphas;
+    return {{"format", "scpack-analysis"},
+            {"format_version", 1},
+            {"scpack_version", scpack::version},
+            {"command_line", a.command_line},
+            {"options", {{"include_unconverged", a.include_unconverged}}},
+            {"inputs", a.inputs},
+            {"files", {{"found", a.files_found}, {"used", a.packings.size()}, {"skipped", skipped}}},
+            {"warnings", a.warnings},
+            {"packings", packings},
+            {"by_alpha", groups},
+            {"across_alpha", {{"f0_power_law", across}}}};
+}
+
+void write_json_atomic(std::string const& path, json const& j)
+{
+    namespace fs = std::filesystem;
+    fs::path const target(path);
+    fs::path dir = target.parent_path();
+    if (dir.empty())
+        dir = ".";
+    fs::path const tmp = dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+    {
+        std::ofstream out(tmp);
+        out << j.dump(2) << '\n';
+        out.flush();
+        if (!out)
+        {
+            std::error_code ec;
+            fs::remove(tmp, ec);
+            throw std::runtime_error(path + ": cannot write (temporary file " + tmp.string() + ")");
+        }
+    }
+    std::error_code ec;
+    fs::rename(tmp, target, ec);
+    if (ec)
+    {
+        fs::remove(tmp, ec);
+        throw std::runtime_error(path + ": cannot rename the temporary file into place");
+    }
+}
+
+} // namespace scanalyze

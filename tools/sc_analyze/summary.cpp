@@ -1,0 +1,65 @@
+#include "summary.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace scanalyze
+{
+namespace
+{
+
+std::string fmt(char const* f, double v)
+{
+    if (!std::isfinite(v))
+        return "-";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+std::string pm(double v, double e) { return fmt("%.5g", v) + " +- " + fmt("%.2g", e); }
+
+} // namespace
+
+void print_summary(std::ostream& out, Analysis const& a, std::string const& output_path)
+{
+    out << a.packings.size() << " packing(s) used of " << a.files_found << " file(s) found, " << a.skipped.size()
+        << " skipped\n";
+    char line[512];
+    std::snprintf(line, sizeof line, "%-10s %6s %8s %8s %7s %9s %11s %11s %11s  %s\n", "alpha", "N", "z", "z_e", "f",
+                  "dz", "p", "K", "mu", "file");
+    out << line;
+    for (auto const& s : a.packings)
+    {
+        double const K = s.bulk ? s.bulk->fit.modulus : NAN, mu = s.shear ? s.shear->fit.modulus : NAN;
+        std::snprintf(line, sizeof line, "%-10.6g %6lld %8.4f %8.4f %7.4f %9.4f %11.4e %11s %11s  %s\n", s.alpha, s.n,
+                      s.z, s.z_e, s.f, s.dz, s.p, fmt("%.4e", K).c_str(), fmt("%.4e", mu).c_str(), s.path.c_str());
+        out << line;
+    }
+    for (auto const& g : a.groups)
+    {
+        out << "alpha " << fmt("%.6g", g.alpha) << " (" << g.members.size() << " packing(s)):\n";
+        if (g.f0.line)
+            out << "  f_0 = " << pm(g.f0.line->intercept, g.f0.line->intercept_err) << "  (f vs dz over "
+                << g.f0.line->points << ")\n";
+        else
+            out << "  f_0: none (" << g.f0.reason << ")\n";
+        if (g.power_law.line)
+            out << "  p ~ dz^t: t = " << pm(g.power_law.line->slope, g.power_law.line->slope_err) << ", prefactor "
+                << fmt("%.4g", std::exp(g.power_law.line->intercept)) << "  (over " << g.power_law.line->points << ")\n";
+        else
+            out << "  p ~ dz^t: none (" << g.power_law.reason << ")\n";
+        auto const& e = g.end_fraction;
+        out << "  z_e/z = " << (e.mean ? pm(*e.mean, e.err.value_or(NAN)) : std::string("-"))
+            << "  (random baseline 1/(1+alpha) = " << fmt("%.4f", e.baseline) << ")\n";
+    }
+    if (a.across.f0_law.line)
+        out << "f_0 ~ alpha^-x: x = " << pm(-a.across.f0_law.line->slope, a.across.f0_law.line->slope_err) << " over "
+            << a.across.alphas.size() << " alphas\n";
+    else
+        out << "f_0 ~ alpha^-x: none (" << a.across.f0_law.reason << ")\n";
+    out << "written: " << output_path << "\n";
+}
+
+} // namespace scanalyze
