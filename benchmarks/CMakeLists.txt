@@ -15,3 +15,8 @@ if(TARGET scpack_thrust_cuda)
   target_link_libraries(bench_fire_cuda PRIVATE scpack_thrust_cuda)
   target_compile_definitions(bench_fire_cuda PRIVATE SCPACK_BENCH_THRUST)
 endif()
+
+# K and mu against the response tolerance and dgamma (Eigen for the fits)
+include(${PROJECT_SOURCE_DIR}/cmake/scpack_eigen.cmake)
+add_executable(bench_moduli_omp bench_moduli.cpp)
+target_link_libraries(bench_moduli_omp PRIVATE scpack::scpack scpack_eigen)

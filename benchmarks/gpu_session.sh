@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One device call: configure and build everything with CUDA (sm_90), run the whole test suite
 # (CPU backends and the CUDA one), then the requested benchmark suite. Output under $OUT.
-#   bash benchmarks/gpu_session.sh [tests] [profile] [profile-warm] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
+#   bash benchmarks/gpu_session.sh [tests] [profile] [profile-warm] [moduli] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
 #   suites: see benchmarks/run_all.py. REBUILD=0 reuses an existing build-gpu; DEADLINE=S
 #   gives a study without a budget the time left of S seconds from the start; SKIP="a.jsonl ..."
 #   continues a study, skipping the runs those files hold. TARGETS="a b" builds only those
@@ -39,6 +39,21 @@ for s in "$@"; do
         --launch-count 2 --section SpeedOfLight --section WarpStateStats --section Occupancy \
         build-gpu/benchmarks/bench_fire_cuda steps 1000000 10 0.45 20 10 > "$OUT/ncu_build_1e6.txt" 2>&1
       grep -E "Duration|Throughput|Stall|Occupancy|Registers" "$OUT/ncu_build_1e6.txt" | head -40;;
+    moduli) # issue 13: jam + bulk,shear on CUDA at paper scale (N 3072, alpha 10, near jamming and
+      # above it), the paper's blend and the C1 weight; then the same packing's --from on the
+      # CPU threads of this machine (time per modulus, CUDA against OpenMP on one packing)
+      for rule in linear_theta smooth_theta; do for phi in ${MODULI_PHI:-0.42 0.45}; do
+        tag="a10_${phi}_${rule}"
+        printf '{"scene":{"n":3072,"alpha":10,"phi":%s,"seed":1},"contact":{"near_parallel_rule":"%s"}}' "$phi" "$rule" > "$OUT/moduli_$tag.json"
+        timeout 240 build-gpu/tools/sc_jam/sc_jam "$OUT/moduli_$tag.json" --backend cuda --protocol bulk,shear \
+          -o "$OUT/moduli_$tag.h5" --json > "$OUT/moduli_$tag.jsonl" 2> "$OUT/moduli_$tag.err"; echo "$tag rc=$?"
+        cut -c1-900 "$OUT/moduli_$tag.jsonl"
+      done; done
+      f="$OUT/moduli_a10_0.45_smooth_theta.h5"
+      [ -f "$f" ] && { timeout 200 build-gpu/tools/sc_jam/sc_jam --from "$f" --protocol bulk,shear --backend omp --threads 16 \
+        -o "$OUT/moduli_from_omp16.h5" --json > "$OUT/moduli_from_omp16.jsonl"; echo "omp16 --from rc=$?"; cut -c1-900 "$OUT/moduli_from_omp16.jsonl"; }
+      [ -f "$f" ] && { timeout 100 build-gpu/tools/sc_jam/sc_jam --from "$f" --protocol bulk,shear --backend cuda \
+        -o "$OUT/moduli_from_cuda.h5" --json > "$OUT/moduli_from_cuda.jsonl"; echo "cuda --from rc=$?"; cut -c1-900 "$OUT/moduli_from_cuda.jsonl"; };;
     study) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --quick --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study-full) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study=*) # study=ALPHAS[:BUDGET_S]: the full study on those alphas, seeds 1 and 2
