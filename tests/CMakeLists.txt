@@ -14,6 +14,7 @@ set(SCPACK_CORE_TESTS
   test_geometry.cpp
   test_box.cpp
   test_shape.cpp
+  test_backend_contract.cpp
 )
 # Tests that run the engine: built once per enabled backend.
 set(SCPACK_BACKEND_TESTS

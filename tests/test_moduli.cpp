@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "catch_compat.hpp"
+#include "harness/scenes.hpp"
 #include "harness/test_backend.hpp"
 #include "scpack/analysis/modulus_fit.hpp"
 #include "scpack/init/random_packing.hpp"
@@ -68,26 +69,6 @@ TEST_CASE("modulus fit: the elastic branch ends at the first broken contact or s
 namespace
 {
 
-// fcc crystal as in test_response.cpp: equal spheres d = 1 at nearest-neighbour distance a
-Packing<double> fcc(double a, int cells)
-{
-    Packing<double> p;
-    double const c = a * std::sqrt(2.0);
-    p.box.edge = cells * c;
-    double const basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
-    for (int i = 0; i < cells; ++i)
-        for (int j = 0; j < cells; ++j)
-            for (int k = 0; k < cells; ++k)
-                for (auto const& b : basis)
-                {
-                    p.pos.push_back({c * (i + b[0] + 0.25), c * (j + b[1] + 0.25), c * (k + b[2] + 0.25)});
-                    p.quat.push_back({1, 0, 0, 0});
-                    p.diam.push_back(1.0);
-                    p.length.push_back(0.0);
-                }
-    return p;
-}
-
 template <class M> analysis::ModulusFit modulus(protocol::QuasistaticResponse<M>& r, box::Deformation kind)
 {
     return analysis::fit_modulus(protocol::strain_points(r.run(kind)));
@@ -104,7 +85,7 @@ TEST_CASE("fcc crystal: K and mu equal their closed forms in the overlap", "[mod
     double const a = 0.98, delta = 1.0 - a;
     minimize::MinimizeParams<double> prm;
     prm = protocol::response_minimize_params(prm, 1e-6);
-    minimize::Minimizer<TestBackend> m(make_test_backend(), fcc(a, 3), prm);
+    minimize::Minimizer<TestBackend> m(make_test_backend(), test_harness::fcc_crystal(a, 3), prm);
     protocol::QuasistaticResponse<decltype(m)> r(m, {});
     auto const K = modulus(r, box::Deformation::bulk);
     auto const mu = modulus(r, box::Deformation::shear);

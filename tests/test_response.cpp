@@ -20,26 +20,6 @@ namespace
 constexpr double kSpacing = 0.98; // nearest-neighbour distance a: overlap d - a = 0.02
 constexpr int kCells = 3;         // 3^3 cubic cells, 108 spheres
 
-Packing<double> fcc_crystal(double a, int cells)
-{
-    Packing<double> p;
-    double const c = a * std::sqrt(2.0); // cubic cell edge
-    p.box.edge = cells * c;
-    double const basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
-    for (int i = 0; i < cells; ++i)
-        for (int j = 0; j < cells; ++j)
-            for (int k = 0; k < cells; ++k)
-                for (auto const& b : basis)
-                {
-                    // a quarter cell off the origin: no sphere sits on a face of the box
-                    p.pos.push_back({c * (i + b[0] + 0.25), c * (j + b[1] + 0.25), c * (k + b[2] + 0.25)});
-                    p.quat.push_back({1, 0, 0, 0});
-                    p.diam.push_back(1.0);
-                    p.length.push_back(0.0);
-                }
-    return p;
-}
-
 // The 12 nearest-neighbour vectors of the undeformed crystal.
 std::vector<Vec3<double>> fcc_neighbours(double a)
 {
@@ -96,7 +76,7 @@ inline minimize::MinimizeParams<double> smooth_rule()
 
 TEST_CASE("fcc crystal: p and sigma after every step equal the affine closed form", "[response]")
 {
-    Packing<double> const crystal = fcc_crystal(kSpacing, kCells);
+    Packing<double> const crystal = test_harness::fcc_crystal(kSpacing, kCells);
     double const v0 = crystal.box.volume() / double(crystal.size());
     minimize::Minimizer<TestBackend> m(make_test_backend(), crystal, response_params());
     protocol::ResponseParams rp; // 8 steps of 1e-5

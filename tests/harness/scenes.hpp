@@ -2,6 +2,7 @@
 // Small helpers shared by the tests: a random start, the brute-force nearest image that the
 // neighbour and pressure tests check the engine against, and a bit-for-bit comparison of two
 // packings.
+#include <cmath>
 #include <cstdint>
 
 #include "scpack/init/random_packing.hpp"
@@ -66,6 +67,28 @@ inline scpack::Vec3<double> brute_image(double L, double g, scpack::Vec3<double>
                 }
             }
     return best;
+}
+
+// A face-centred cubic crystal of equal spheres (d = 1, l = 0) at nearest-neighbour distance
+// a, `cells` cubic cells a side, a quarter cell off the origin so that no sphere sits on a
+// face of the box: every sphere is a centre of symmetry (affine response, closed forms).
+inline scpack::Packing<double> fcc_crystal(double a, int cells)
+{
+    scpack::Packing<double> p;
+    double const c = a * std::sqrt(2.0); // cubic cell edge
+    p.box.edge = cells * c;
+    double const basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+    for (int i = 0; i < cells; ++i)
+        for (int j = 0; j < cells; ++j)
+            for (int k = 0; k < cells; ++k)
+                for (auto const& b : basis)
+                {
+                    p.pos.push_back({c * (i + b[0] + 0.25), c * (j + b[1] + 0.25), c * (k + b[2] + 0.25)});
+                    p.quat.push_back({1, 0, 0, 0});
+                    p.diam.push_back(1.0);
+                    p.length.push_back(0.0);
+                }
+    return p;
 }
 
 } // namespace test_harness

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "../sc_jam/h5util.hpp" // temp_path_beside
 #include "scpack/version.hpp"
 
 namespace scanalyze
@@ -157,10 +158,7 @@ void write_json_atomic(std::string const& path, json const& j)
 {
     namespace fs = std::filesystem;
     fs::path const target(path);
-    fs::path dir = target.parent_path();
-    if (dir.empty())
-        dir = ".";
-    fs::path const tmp = dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+    fs::path const tmp = scjam::h5::temp_path_beside(path);
     {
         std::ofstream out(tmp);
         out << j.dump(2) << '\n';

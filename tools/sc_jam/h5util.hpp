@@ -3,8 +3,10 @@
 // writer/reader and by the tool tests' own readers; nothing here knows about scpack.
 
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -83,6 +85,17 @@ inline Handle open_group(hid_t loc, std::string const& name)
 }
 
 // True if every component of the path exists (H5Lexists needs the parents to exist).
+// The temporary file an atomic write fills before renaming it to `path`: hidden, beside it
+// (the same filesystem, so the rename is atomic), and named by the process.
+inline std::filesystem::path temp_path_beside(std::string const& path)
+{
+    std::filesystem::path const target(path);
+    std::filesystem::path dir = target.parent_path();
+    if (dir.empty())
+        dir = ".";
+    return dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+}
+
 inline bool exists(hid_t loc, std::string const& path)
 {
     std::string part;

@@ -29,10 +29,7 @@ template <class Fill> void atomic_h5(std::string const& path, Fill const& fill)
 {
     namespace fs = std::filesystem;
     fs::path const target(path);
-    fs::path dir = target.parent_path();
-    if (dir.empty())
-        dir = ".";
-    fs::path const tmp = dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+    fs::path const tmp = h5::temp_path_beside(path);
     try
     {
         {

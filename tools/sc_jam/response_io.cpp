@@ -192,10 +192,7 @@ void write_response_copy(std::string const& input, std::string const& output, Re
     namespace fs = std::filesystem;
     h5::quiet();
     fs::path const target(output);
-    fs::path dir = target.parent_path();
-    if (dir.empty())
-        dir = ".";
-    fs::path const tmp = dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+    fs::path const tmp = h5::temp_path_beside(output);
     try
     {
         fs::copy_file(input, tmp, fs::copy_options::overwrite_existing);

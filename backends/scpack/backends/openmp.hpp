@@ -5,6 +5,7 @@
 // deterministic whatever the thread count: the index range is cut into fixed chunks, each
 // chunk is reduced in order, and the chunk results are combined in order on one thread.
 
+#include "scpack/backends/backend_concept.hpp"
 #include <omp.h>
 
 #include <algorithm>
@@ -41,6 +42,7 @@ class OpenMP
 
     template <class F> void for_each(std::size_t n, F const& f) const
     {
+        static_assert(launchable_v<F>, "a functor run by a backend must be trivially copyable");
         long long const m = static_cast<long long>(n);
         if (m == 1)
         {
@@ -61,6 +63,7 @@ class OpenMP
     template <class T, class F, class Op>
     void transform_reduce_into(std::size_t n, F const& f, T init, Op const& op, T* out) const
     {
+        static_assert(launchable_v<F> && launchable_v<Op>, "a functor run by a backend must be trivially copyable");
         constexpr std::size_t chunk = 2048;
         std::size_t const chunks = (n + chunk - 1) / chunk;
         partial_.resize(chunks * sizeof(T));
@@ -113,5 +116,7 @@ class OpenMP
     int threads_;
     mutable std::vector<unsigned char> partial_;
 };
+
+SCPACK_CHECK_BACKEND(OpenMP);
 
 } // namespace scpack::backends

@@ -9,6 +9,7 @@
 //     code path on a CPU.
 // The host sees device state only through read()/download(), i.e. at convergence checks.
 
+#include "scpack/backends/backend_concept.hpp"
 #include <thrust/copy.h>
 #include <thrust/device_vector.h>
 #include <thrust/execution_policy.h>
@@ -480,6 +481,7 @@ class Thrust
 
     template <class F> void for_each(std::size_t n, F const& f) const
     {
+        static_assert(launchable_v<F>, "a functor run by a backend must be trivially copyable");
 #if SCPACK_THRUST_CUDA
         if (!res_->thrust_for_each)
         {
@@ -576,6 +578,7 @@ class Thrust
     template <class T, class F, class Op>
     void transform_reduce_into(std::size_t n, F const& f, T init, Op const& op, T* out) const
     {
+        static_assert(launchable_v<F> && launchable_v<Op>, "a functor run by a backend must be trivially copyable");
 #if SCPACK_THRUST_CUDA
         auto it = thrust::make_transform_iterator(thrust::counting_iterator<int>(0), f);
         std::size_t bytes = 0;
@@ -1023,5 +1026,7 @@ class Thrust
     int threads_ = 1;
 #endif
 };
+
+SCPACK_CHECK_BACKEND(Thrust);
 
 } // namespace scpack::backends

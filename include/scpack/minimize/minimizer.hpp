@@ -12,7 +12,8 @@
 // The host looks at the device state once per `check_interval` steps: that is when overflow
 // flags are handled (restore the batch's snapshot, grow, repeat) and convergence is judged.
 //
-// Backend requirements (see backends/scpack/backends/openmp.hpp for the reference):
+// Backend requirements (checked by the concept in backends/scpack/backends/backend_concept.hpp;
+// openmp.hpp is the reference):
 //   template <class T> using vector;  T* data(vector<T>&);  void resize(vector<T>&, size_t);
 //   for_each(n, f);  for_each_grouped(n, f) (see kernels/pair_forces.hpp);
 //   for_each_tiled(n, lanes_hint, f) (core/tile.hpp);  transform_reduce_into(n, f, init, op, T* out);
@@ -35,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "scpack/backends/backend_concept.hpp"
 #include "scpack/box/deformation.hpp"
 #include "scpack/contact/harmonic_contact.hpp"
 #include "scpack/core/error.hpp"
@@ -104,6 +106,8 @@ template <class Real> struct ResumeState
 
 template <class Backend, class Real = double, class Policy = Fire<Real>> class Minimizer
 {
+    SCPACK_CHECK_BACKEND(Backend);
+
   public:
     using Params = MinimizeParams<Real, Policy>;
     using Scalar = Real;

@@ -1,0 +1,43 @@
+// The backend contract (backends/scpack/backends/backend_concept.hpp) holds for the OpenMP
+// backend and refuses a backend that lacks part of it: the concept checks something.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "catch_compat.hpp"
+#include "scpack/backends/openmp.hpp"
+
+#if SCPACK_HAVE_BACKEND_CONCEPT
+namespace
+{
+// The OpenMP backend's interface without read(): a Minimizer could not download a scalar.
+struct NoRead
+{
+    template <class T> using vector = std::vector<T>;
+    static std::string name() { return "no-read"; }
+    std::string device() const { return ""; }
+    int threads() const { return 1; }
+    template <class T> static T* data(vector<T>& v) { return v.data(); }
+    template <class T> static T const* data(vector<T> const& v) { return v.data(); }
+    template <class T> static std::size_t size(vector<T> const& v) { return v.size(); }
+    template <class T> static void resize(vector<T>& v, std::size_t n) { v.resize(n); }
+    template <class T> static void upload(std::vector<T> const& s, vector<T>& d) { d = s; }
+    template <class T> static void download(vector<T> const& s, std::vector<T>& d) { d = s; }
+    template <class T> static void copy(vector<T> const& s, vector<T>& d) { d = s; }
+    template <class T> static void write(T* p, T const& v) { *p = v; }
+    template <class F> void for_each(std::size_t, F const&) const {}
+    template <class T, class F, class Op> void transform_reduce_into(std::size_t, F const&, T, Op const&, T*) const {}
+    template <class B> void run_if(int const*, int, B const&) const {}
+    template <class S> void run_steps(int, std::uint64_t, S const&) const {}
+};
+} // namespace
+
+static_assert(scpack::backends::ExecutionBackend<scpack::backends::OpenMP>);
+static_assert(!scpack::backends::ExecutionBackend<NoRead>);
+static_assert(!scpack::backends::ExecutionBackend<int>);
+#endif
+
+TEST_CASE("backend contract: checked at compile time", "[backend]")
+{
+    CHECK(SCPACK_HAVE_BACKEND_CONCEPT == 1); // host compilers are C++20: the checks above ran
+}
