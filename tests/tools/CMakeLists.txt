@@ -95,3 +95,10 @@ add_test(NAME sc_jam_cuda_no_gpu
     '$<TARGET_FILE:sc_jam>' --backend cuda --output nogpu.h5 2> err.txt; rc=$?; cat err.txt
     test $rc -eq 1 && grep -q '^sc_jam: run failed: .*no CUDA GPU found' err.txt && test ! -e nogpu.h5 && test ! -e nogpu.h5.ckpt")
 set_tests_properties(sc_jam_cuda_no_gpu PROPERTIES LABELS tools TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# SIGTERM/SIGINT: a checkpoint at the next check window, exit 143/130, no packing and no
+# temporary file; --resume ends with the uninterrupted packing bit for bit; the protocols exit
+# the same way with nothing written
+add_test(NAME sc_jam_signal_resume
+  COMMAND bash ${tools_src}/signal_resume.sh $<TARGET_FILE:sc_jam> $<TARGET_FILE:sc_jam_h5_compare> ${work}/signal)
+set_tests_properties(sc_jam_signal_resume PROPERTIES LABELS tools TIMEOUT 180)

@@ -9,8 +9,18 @@
 // Exit codes: 0 converged and written; 3 written, status not converged (not_converged,
 // stalled, unjammed); 1 run failed (diverged: nothing written; or an I/O error); 2 bad
 // command line or config (nothing written). With protocols: 3 also when a protocol step did
-// not converge.
+// not converge. 130 (SIGINT) or 143 (SIGTERM), 128 + the signal: interrupted. During the jam
+// the run stops at the next check window (run.check_interval steps), writes the checkpoint
+// there (checkpoint.path or <output>.ckpt, even with checkpoint.every_steps = 0; a second
+// signal cannot cut that write short) and no packing: `sc_jam --resume CHECKPOINT` ends with
+// the packing an uninterrupted run writes, bit for bit. During the protocols (--protocol, or
+// --from) it stops at their next check window with nothing written: they keep no checkpoint
+// and must be run again. A signal after the last check window (the work done, only the file
+// left to write) does not stop the write: the usual file and exit code, and a note on stderr.
+// A signal ignored when sc_jam starts (SIGINT in a script's background job) stays ignored.
 
+#include <pthread.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -117,6 +127,69 @@ void bound_openmp_spinning(char** argv)
     // no /proc: go on with the runtime's default
 }
 
+// SIGINT and SIGTERM: the handler only records the signal; the run stops at its next safe
+// point (settings.hpp, interrupt_signal). SA_RESTART: system calls it lands in go on.
+extern "C" void on_interrupt(int sig)
+{
+    if (!interrupt_signal)
+        interrupt_signal = sig;
+}
+
+void install_interrupt_handlers()
+{
+    for (int const sig : {SIGINT, SIGTERM})
+    {
+        struct sigaction old{};
+        if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN)
+            continue; // ignored by whoever started us (a script's background job ignores SIGINT)
+        struct sigaction sa{};
+        sa.sa_handler = on_interrupt;
+        ::sigemptyset(&sa.sa_mask);
+        ::sigaddset(&sa.sa_mask, SIGINT);
+        ::sigaddset(&sa.sa_mask, SIGTERM);
+        sa.sa_flags = SA_RESTART;
+        ::sigaction(sig, &sa, nullptr);
+    }
+}
+
+// SIGINT and SIGTERM held in this thread while a file is written (a checkpoint, the output):
+// no signal lands in the middle of a write; one that arrives waits (or is taken by another
+// thread, whose handler only records it) and counts at the next safe point.
+class HoldSignals
+{
+  public:
+    HoldSignals()
+    {
+        sigset_t set;
+        ::sigemptyset(&set);
+        ::sigaddset(&set, SIGINT);
+        ::sigaddset(&set, SIGTERM);
+        ::pthread_sigmask(SIG_BLOCK, &set, &old_);
+    }
+    ~HoldSignals() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+    HoldSignals(HoldSignals const&) = delete;
+    HoldSignals& operator=(HoldSignals const&) = delete;
+
+  private:
+    sigset_t old_;
+};
+
+char const* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
+
+// The line for a signal that came after the last safe point: the file is written anyway.
+void note_late_signal(char const* what)
+{
+    if (int const sig = interrupt_signal)
+        std::cerr << "sc_jam: " << signal_name(sig) << " arrived after " << what
+                  << "; the finished result is written\n";
+}
+
+void report_protocols_interrupted(Interrupted const& e)
+{
+    std::cerr << "sc_jam: interrupted by " << signal_name(e.signal)
+              << " during the protocols; nothing written (the protocols keep no checkpoint: run them again)\n";
+}
+
 // sc_jam --from: the protocols on a packing file, written as a copy of it with /response.
 int respond_from(PackingFile const& in, std::string const& from, Settings const& s, BackendEntry const& be,
                  std::string const& command_line, bool quiet, bool json_summary)
@@ -125,13 +198,20 @@ int respond_from(PackingFile const& in, std::string const& from, Settings const&
     try
     {
         r = be.respond(s, in.packing);
+        HoldSignals hold;
         write_response_copy(from, s.output_path, r, s.protocol, command_line);
+    }
+    catch (Interrupted const& e)
+    {
+        report_protocols_interrupted(e);
+        return 128 + e.signal;
     }
     catch (std::exception const& e)
     {
         std::cerr << "sc_jam: --from " << from << ": " << e.what() << "\n";
         return 1;
     }
+    note_late_signal("the protocols");
     bool const ok = unconverged_steps(r) == 0;
     if (json_summary)
         std::cout << nlohmann::json{{"from", from}, {"output", s.output_path}, {"response", response_json(r)},
@@ -181,7 +261,9 @@ int main(int argc, char** argv)
     app.add_flag("--print-config-reference", print_reference, "print the config keys as a markdown table");
     app.footer(config_reference_text() +
                "\nExit codes: 0 converged; 3 written but not converged; 1 failed (diverged: nothing written); "
-               "2 bad command line or config.");
+               "2 bad command line or config; 130 (SIGINT) or 143 (SIGTERM) interrupted: during the jam, at the "
+               "next check window, with a checkpoint (checkpoint.path, else <output>.ckpt; continue with "
+               "--resume) and no packing; during the protocols, nothing written (run them again).");
     try
     {
         app.parse(argc, argv);
@@ -283,6 +365,7 @@ int main(int argc, char** argv)
     Settings const& s = pc.settings;
     std::string const ckpt_path = s.checkpoint_path.empty() ? s.output_path + ".ckpt" : s.checkpoint_path;
     BackendEntry const* be = find_backend(s.backend);
+    install_interrupt_handlers();
     if (responding)
         return respond_from(from_file, from, s, *be, command_line, quiet, json_summary);
 
@@ -302,6 +385,7 @@ int main(int argc, char** argv)
     };
     Provenance prov0 = make_provenance(nullptr, s, command_line);
     hooks.write_checkpoint = [&](Checkpoint const& c) {
+        HoldSignals hold; // a second signal cannot cut the checkpoint short
         write_checkpoint(ckpt_path, c, pc.given, pc.resolved, prov0);
     };
 
@@ -309,6 +393,17 @@ int main(int argc, char** argv)
     try
     {
         o = be->run(s, hooks);
+    }
+    catch (Interrupted const& e)
+    {
+        if (live_shown)
+            std::fprintf(stderr, "\n");
+        std::cerr << "sc_jam: interrupted by " << signal_name(e.signal) << " at step " << e.step;
+        if (e.checkpoint)
+            std::cerr << "; checkpoint written to " << ckpt_path << " (continue with sc_jam --resume " << ckpt_path
+                      << ")";
+        std::cerr << "\n";
+        return 128 + e.signal;
     }
     catch (std::exception const& e)
     {
@@ -335,6 +430,11 @@ int main(int argc, char** argv)
         {
             response = be->respond(s, o.packing);
         }
+        catch (Interrupted const& e)
+        {
+            report_protocols_interrupted(e);
+            return 128 + e.signal;
+        }
         catch (std::exception const& e)
         {
             std::cerr << "sc_jam: protocols failed: " << e.what() << "; no packing written\n";
@@ -343,6 +443,7 @@ int main(int argc, char** argv)
     }
     try
     {
+        HoldSignals hold;
         write_packing(s.output_path, o, s, pc.given, pc.resolved, make_provenance(&o, s, command_line),
                       respond ? &response : nullptr);
     }
@@ -356,6 +457,7 @@ int main(int argc, char** argv)
         std::error_code ec;
         std::filesystem::remove(ckpt_path, ec);
     }
+    note_late_signal(respond ? "the protocols" : "the jam's last check window");
     bool const converged = r.status == scpack::minimize::Status::converged && unconverged_steps(response) == 0;
     auto const& ob = o.obs;
     if (json_summary)

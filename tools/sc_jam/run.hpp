@@ -8,7 +8,8 @@
 //
 // Bit-identical resume: checkpoints are taken in Minimizer::minimize's on_check, which runs
 // after every decision of a check window; Minimizer::restore() uploads the saved arrays bit
-// for bit, so a killed-and-resumed run follows the uninterrupted trajectory exactly.
+// for bit, so a killed-and-resumed run follows the uninterrupted trajectory exactly. The same
+// point answers SIGINT/SIGTERM (settings.hpp, interrupt_signal): a checkpoint, then Interrupted.
 
 #include <chrono>
 #include <cmath>
@@ -45,21 +46,32 @@ Outcome run_policy(Backend backend, Settings const& s, scpack::minimize::Minimiz
     out.threads = s.threads;
 
     double last_write = -1e300;
-    auto on_check = [&](M& mm) {
-        auto const rs = mm.resume_state();
-        if (s.checkpoint_every_steps <= 0 || rs.fire.step % s.checkpoint_every_steps != 0)
-            return;
+    auto write = [&](M& mm, scpack::minimize::ResumeState<double> const& rs, double el) {
         Checkpoint c;
         c.packing = mm.packing();
         c.resume = rs;
-        double const el = std::chrono::duration<double>(clock::now() - t0).count();
-        if (!hooks.write_checkpoint || (s.checkpoint_every_seconds > 0 && el - last_write < s.checkpoint_every_seconds))
-            return;
         c.wall_seconds_before = wall_before + el;
         c.sessions_before = out.sessions; // sessions so far, this one included
         hooks.write_checkpoint(c);
         last_write = el;
         ++out.checkpoints_written;
+    };
+    auto on_check = [&](M& mm) {
+        auto const rs = mm.resume_state();
+        double const el = std::chrono::duration<double>(clock::now() - t0).count();
+        bool const due = hooks.write_checkpoint && s.checkpoint_every_steps > 0 &&
+                         rs.fire.step % s.checkpoint_every_steps == 0 &&
+                         !(s.checkpoint_every_seconds > 0 && el - last_write < s.checkpoint_every_seconds);
+        if (due)
+            write(mm, rs, el);
+        // SIGINT/SIGTERM (main.cpp): this state is a clean resume point, so write it whatever
+        // checkpoint.every_steps and every_seconds say (unless just written), and stop here
+        if (int const sig = interrupt_signal)
+        {
+            if (hooks.write_checkpoint && !due)
+                write(mm, rs, el);
+            throw Interrupted{sig, rs.fire.step, bool(hooks.write_checkpoint)};
+        }
     };
 
     out.result = m.minimize(hooks.progress, on_check);
@@ -92,6 +104,25 @@ template <class Backend> Outcome run_jam(Backend backend, Settings const& s, Hoo
     return run_policy<scpack::minimize::Fire<double>>(std::move(backend), s, s.params, hooks);
 }
 
+// The protocols' Minimizer: QuasistaticResponse calls minimize() with no arguments; this one
+// passes an on_check that stops at the first check window after SIGINT/SIGTERM, and stops
+// after a minimisation that ended first (Interrupted; the protocols keep no checkpoint). The
+// check does not touch the state, so the series are those of the plain Minimizer.
+template <class Base> struct InterruptibleMinimizer : Base
+{
+    using Base::Base;
+    scpack::minimize::MinimizeResult minimize()
+    {
+        auto stop = [](Base& b) {
+            if (int const sig = interrupt_signal)
+                throw Interrupted{sig, b.fire_state().step, false};
+        };
+        auto res = Base::minimize({}, stop);
+        stop(*this);
+        return res;
+    }
+};
+
 // The quasistatic protocols (settings.protocol.run) from `start`, a packing as sc_jam writes
 // it (at rest): one Minimizer with the response tolerances, one series per protocol from the
 // same start. The jam's run and a --from run on its file take the same path, so they give the
@@ -101,7 +132,7 @@ Response respond_policy(Backend backend, Settings const& s,
                         scpack::minimize::MinimizeParams<double, Policy> const& params,
                         scpack::Packing<double> const& start)
 {
-    using M = scpack::minimize::Minimizer<Backend, double, Policy>;
+    using M = InterruptibleMinimizer<scpack::minimize::Minimizer<Backend, double, Policy>>;
     auto const t0 = std::chrono::steady_clock::now();
     Response r;
     r.backend_name = backend.name();

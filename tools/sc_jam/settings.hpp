@@ -3,6 +3,7 @@
 // (run.hpp). Nothing here depends on JSON, HDF5 or CLI11, so a backend translation unit
 // (run_omp.cpp, run_thrust_omp.cpp, run_cuda.cu) compiles with scpack alone.
 
+#include <csignal>
 #include <functional>
 #include <string>
 #include <vector>
@@ -63,10 +64,25 @@ struct Checkpoint
     long long sessions_before = 0;   // sessions so far, the writer included
 };
 
+// The signal (SIGINT or SIGTERM) that asked the run to stop, 0 while none did. Only
+// main.cpp's handlers set it; the run reads it at its safe points: the jam after each check
+// window's decisions (run.hpp's on_check: a checkpoint, then Interrupted), the protocols after
+// each of their check windows and minimisations (Interrupted, no checkpoint).
+inline volatile std::sig_atomic_t interrupt_signal = 0;
+
+// Thrown at a safe point once interrupt_signal is set. Not a std::exception, so that the
+// front end's "run failed" handlers do not take it.
+struct Interrupted
+{
+    int signal = 0;
+    long long step = 0;      // the FIRE step of the safe point
+    bool checkpoint = false; // the checkpoint of that step was written (the jam; never the protocols)
+};
+
 struct Hooks
 {
     std::function<void(scpack::minimize::Progress const&)> progress;
-    std::function<void(Checkpoint const&)> write_checkpoint; // at checkpoint boundaries
+    std::function<void(Checkpoint const&)> write_checkpoint; // at checkpoint boundaries and on interrupt
     Checkpoint const* resume = nullptr;                      // continue from this state
 };
 
