@@ -8,13 +8,10 @@
 // precision=double|float, rule=exact|linear|smooth|miss, theta=, dt=, dtmax=, etol=, rtol=,
 // ekin=, skin=, seed=, check=; lanes= (CUDA: threads per rod in the neighbour build, 0 = auto,
 // 1 = one thread per rod), fuse=0|1 (CUDA: reduction and FIRE decision in one kernel),
-// ffuse=0|1 (CUDA: the force pass in that kernel too), tfe=0|1 (CUDA: for_each through
-// Thrust's for_each_n instead of one thread per index),
-// cond=0|1 (CUDA: neighbour rebuild kernels in a conditional graph node), cull=0|1 (skip
-// stencil cells that cannot hold a neighbour), tip=0|1 (reject a neighbour candidate by its
-// centre's distance from the backbone before the exact distance), pers=0|1 (CUDA: a batch of
-// steps in one persistent kernel where it applies; the JSON counts its launches), sort=0|1 (rods in cell order on the device;
-// default automatic, from 1024 rods).
+// tfe=0|1 (CUDA: for_each through Thrust's for_each_n instead of one thread per index),
+// cull=0|1 (skip stencil cells that cannot hold a neighbour), tip=0|1 (reject a neighbour
+// candidate by its centre's distance from the backbone before the exact distance), sort=0|1
+// (rods in cell order on the device; default automatic, from 1024 rods).
 // Prints one JSON object per run (collected by benchmarks/run_all.py and study.py).
 #include <chrono>
 #include <cstdio>
@@ -73,10 +70,7 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
     be.set_group_size(group);
     be.set_tile_lanes(int(o.num("lanes", 0)));
     be.set_fuse_reductions(o.num("fuse", 1) != 0);
-    be.set_fuse_forces(o.num("ffuse", 0) != 0);
     be.set_thrust_for_each(o.num("tfe", 0) != 0);
-    be.set_persistent_steps(o.num("pers", 0) != 0);
-    be.set_conditional_launches(o.num("cond", 0) != 0);
 #endif
     auto const packing = init::random_packing<Real>(spec);
     minimize::MinimizeParams<Real, Policy> prm;
@@ -117,21 +111,15 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
         long long const entries1 = m.neighbor_entries();
         double const mem = device_used_gb() - mem0;
         auto const c = m.contacts();
-#if defined(SCPACK_BENCH_THRUST)
-        long long const persistent = be.persistent_launches();
-#else
-        long long const persistent = 0;
-#endif
         std::printf("{\"mode\":\"steps\",\"backend\":\"%s\",\"device\":\"%s\",\"threads\":%d,\"group\":%d,"
                     "\"precision\":\"%s\",\"n\":%d,\"alpha\":%g,\"phi\":%g,\"box\":%g,\"grid\":%d,\"steps\":%lld,"
-                    "\"lanes\":%d,\"fuse\":%d,\"ffuse\":%d,\"tfe\":%d,\"cond\":%d,\"cull\":%d,\"tip\":%d,\"pers\":%lld,\"sorted\":%d,\"skin\":%g,\"seconds\":%.6g,\"steps_per_s\":%.6g,\"us_per_step\":%.4g,\"pair_evals_per_s\":%.6g,"
+                    "\"lanes\":%d,\"fuse\":%d,\"tfe\":%d,\"cull\":%d,\"tip\":%d,\"sorted\":%d,\"skin\":%g,\"seconds\":%.6g,\"steps_per_s\":%.6g,\"us_per_step\":%.4g,\"pair_evals_per_s\":%.6g,"
                     "\"list_entries\":%lld,\"contacts\":%zu,\"rebuilds\":%lld,\"rebuilds_timed\":%lld,"
                     "\"e_per_n\":%.6e,\"max_force\":%.3e,\"device_gb\":%.3f}\n",
                     Backend::name().c_str(), be.device().c_str(), be.threads(), group, prec, spec.n, spec.alpha,
                     spec.phi, double(m.box().edge), m.grid().n[0], timed, int(o.num("lanes", 0)), int(o.num("fuse", 1)),
-                    int(o.num("ffuse", 0)), int(o.num("tfe", 0)), int(o.num("cond", 0)), int(o.num("cull", 1)), int(o.num("tip", 1)),
-                    persistent,
-                    int(m.cell_sorted_layout()), double(m.params().skin), secs, double(timed) / secs,
+                    int(o.num("tfe", 0)), int(o.num("cull", 1)), int(o.num("tip", 1)), int(m.cell_sorted_layout()),
+                    double(m.params().skin), secs, double(timed) / secs,
                     secs / double(timed) * 1e6, 0.5 * double(entries + entries1) * double(timed) / secs, entries,
                     c.size(), m.rebuilds(), m.rebuilds() - rebuilds0, double(fs1.energy) / spec.n, std::sqrt(double(fs1.max_force2)), mem);
     }

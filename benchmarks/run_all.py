@@ -12,11 +12,8 @@ Suites
         gpu-cpu       the OpenMP backend on all cores of the same host
         gpu-converge  time from random start to the criterion, CUDA (and OpenMP once)
   gpu-core  the headline rows of gpu-steps only (fits beside the build and the tests)
-  gpu-fuse  one-thread-per-index launches against Thrust's for_each_n (tfe=1), and the
-            force pass fused into the reduction kernel (ffuse=1), same call
+  gpu-fuse  one-thread-per-index launches against Thrust's for_each_n (tfe=1), same call
   gpu-scale cost per step against N from 1e4 to 1e6, and rods in cell order against as given
-  gpu-pers  a batch of steps as one persistent kernel (pers=1, where it applies) against the
-            graph of separate launches (the default), same call
   gpu-tip   the neighbour build's tip prefilter (default) against none (tip=0), same call, and
             rods in cell order at N 6144 (sort=1; measured when the default sorted only from
             32,768 rods; it now sorts from 1024, so these rows repeat the default)
@@ -92,7 +89,7 @@ def main():
             f.write(json.dumps(r) + "\n")
         return r
 
-    steps_keys = ["backend", "threads", "n", "alpha", "phi", "group", "lanes", "fuse", "ffuse", "tfe", "cond", "cull", "tip", "pers", "sorted", "skin", "steps_per_s", "us_per_step",
+    steps_keys = ["backend", "threads", "n", "alpha", "phi", "group", "lanes", "fuse", "tfe", "cull", "tip", "sorted", "skin", "steps_per_s", "us_per_step",
                   "pair_evals_per_s", "list_entries", "rebuilds_timed", "device_gb", "e_per_n"]
     conv_keys = ["backend", "threads", "n", "alpha", "phi", "status", "steps", "seconds",
                  "steps_per_s", "e_per_n", "residual_force", "residual_torque", "z", "dz", "p"]
@@ -149,9 +146,6 @@ def main():
                                              (6144, 20, 40000, 20000, []), (6144, 40, 2000, 20000, []),
                                              (100000, 10, 300, 2000, []), (1000000, 10, 300, 300, []),
                                              (1000000, 10, 1500, 1000, []),
-                                             # the rebuild kernels in a conditional graph node
-                                             (6144, 10, 2000, 20000, ["cond=1"]), (6144, 20, 2000, 20000, ["cond=1"]),
-                                             (6144, 20, 40000, 20000, ["cond=1"]), (1000000, 10, 1500, 1000, ["cond=1"]),
                                              # every stencil cell scanned (no culling)
                                              (6144, 20, 2000, 20000, ["cull=0"]), (100000, 10, 300, 2000, ["cull=0"]),
                                              (1000000, 10, 300, 300, ["cull=0"]),
@@ -163,10 +157,10 @@ def main():
         print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
     if a.suite == "gpu-fuse":
         # for_each one thread per index (default) against Thrust's for_each_n (tfe=1, the
-        # launches before), and the force pass fused into the reduction kernel (ffuse=1, off)
+        # launches before)
         for n, alpha, warm, timed in ((6144, 10, 2000, 20000), (6144, 20, 2000, 20000), (6144, 20, 40000, 20000),
                                       (3072, 20, 2000, 20000), (6144, 40, 2000, 20000), (10000, 10, 2000, 20000)):
-            for extra in ([], ["tfe=1"], ["ffuse=1"]):
+            for extra in ([], ["tfe=1"]):
                 go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed, 0, 8] + extra)
         print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
     if a.suite == "gpu-scale":
@@ -177,12 +171,6 @@ def main():
                                                 (1000000, 10, 300, 300, ([], ["sort=0"])),
                                                 (1000000, 10, 1500, 1000, ([],))):
             for extra in variants:
-                go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed, 0, 8] + extra)
-        print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
-    if a.suite == "gpu-pers":
-        for n, alpha, warm, timed in ((6144, 20, 2000, 20000), (6144, 20, 40000, 20000), (6144, 10, 2000, 20000),
-                                      (3072, 20, 2000, 20000), (6144, 40, 2000, 20000), (10000, 10, 2000, 20000)):
-            for extra in (["pers=1"], []):
                 go(cuda, ["steps", n, alpha, NEAR_JAMMING[alpha], warm, timed, 0, 8] + extra)
         print(table([r for r in rows if r.get("mode") == "steps"], steps_keys))
     if a.suite == "gpu-tip":

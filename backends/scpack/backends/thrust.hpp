@@ -79,7 +79,7 @@ template <int G, class F> __device__ typename F::Partial tile_total(F const& f, 
 }
 
 // Thread `tid` of a grouped pass over n indices: lane tid % G of index tid / G; the tile's
-// first lane finishes. The one mapping of the grouped kernel and the persistent kernel.
+// first lane finishes.
 template <int G, class F> __device__ void grouped_at(F const& f, long long tid, long long n)
 {
     long long const i = tid / G;
@@ -100,8 +100,7 @@ template <int G, class F> __global__ void grouped_kernel(long long n, F f)
 // thread 0 stores it, and the last block to finish (threadfence + ticket) combines the block
 // partials in block order, stores the result, resets the ticket and runs `then(0)`.
 // Deterministic: the order of every sum is fixed by the grid and block sizes.
-// `block` of `blocks` is the block's place in the reduction (blockIdx.x of gridDim.x, or a
-// persistent kernel's virtual block).
+// `block` of `blocks` is the block's place in the reduction (blockIdx.x of gridDim.x).
 template <int Block, class T, class Op, class Then>
 __device__ void combine_blocks_then(T const& block_total, T init, Op const& op, T* out, Then const& then, T* partials,
                                     unsigned* ticket, typename cub::BlockReduce<T, Block>::TempStorage& temp,
@@ -156,31 +155,6 @@ __global__ void reduce_then_kernel(long long n, long long chunk, F f, T init, Op
     using Reduce = cub::BlockReduce<T, Block>;
     __shared__ typename Reduce::TempStorage temp;
     T const block_total = chunk_total<Block>(f, n, chunk, blockIdx.x, init, op, temp);
-    combine_blocks_then<Block>(block_total, init, op, out, then, partials, ticket, temp, blockIdx.x, gridDim.x);
-}
-
-// for_each_grouped_reduce_then in one kernel: the grouped kernel, then the thread that
-// finished index i evaluates g(i) (which may read what finish(i) just wrote, from its own
-// thread), the block reduces those, and combine_blocks_then finishes. The per-step forces,
-// reductions and FIRE decision in one launch, the terms of the sums never leaving registers.
-template <int G, int Block, class F, class Gf, class T, class Op, class Then>
-__global__ void grouped_reduce_then_kernel(long long n, F f, Gf g, T init, Op op, T* out, Then then, T* partials,
-                                           unsigned* ticket)
-{
-    using Reduce = cub::BlockReduce<T, Block>;
-    __shared__ typename Reduce::TempStorage temp;
-    long long const tid = static_cast<long long>(blockIdx.x) * Block + threadIdx.x;
-    long long const i = tid / G;
-    int const lane = int(tid % G);
-    bool const active = i < n;
-    typename F::Partial const p = tile_total<G>(f, i, lane, active);
-    T mine = init;
-    if (active && lane == 0)
-    {
-        f.finish(int(i), p);
-        mine = g(int(i));
-    }
-    T const block_total = Reduce(temp).Reduce(mine, op);
     combine_blocks_then<Block>(block_total, init, op, out, then, partials, ticket, temp, blockIdx.x, gridDim.x);
 }
 
@@ -245,7 +219,6 @@ template <int G> struct CudaTile
 // One tile of G threads per index; tiles never straddle indices, so a tile past the end
 // returns as a whole.
 // Thread `tid` of a tiled pass over n indices: its tile of G threads runs index tid / G.
-// The one mapping of the tiled kernel and the persistent kernel.
 template <int G, class F, class Tile> __device__ void tiled_at(F const& f, long long tid, long long n, Tile const& t)
 {
     long long const i = tid / G;
@@ -258,65 +231,6 @@ template <int G, class F> __global__ void tiled_kernel(long long n, F f)
     auto const t = cooperative_groups::tiled_partition<G>(cooperative_groups::this_thread_block());
     tiled_at<G>(f, static_cast<long long>(blockIdx.x) * blockDim.x + threadIdx.x, n, t);
 }
-// Many steps of a StepProgram (minimize/step_program.hpp) in one cooperative kernel: the
-// passes of a step are separated by grid-wide syncs instead of kernel boundaries, so a step
-// costs 3 syncs (6 with a rebuild) instead of the graph's 6 nodes (5 with conditional launches). Every pass walks the virtual
-// blocks its own launch would have (grid-stride over blocks of Block threads), so each index
-// sees the same lanes, and the reduction the same chunks and combine order, as in the
-// separate launches: the same arithmetic in the same order.
-template <int G, int L, int Block, class P>
-__global__ void __launch_bounds__(Block) program_steps_kernel(int count, P p, typename P::Sum* partials,
-                                                                unsigned* ticket, long long chunk, unsigned reduce_blocks)
-{
-    namespace cg = cooperative_groups;
-    using T = typename P::Sum;
-    using Reduce = cub::BlockReduce<T, Block>;
-    __shared__ typename Reduce::TempStorage temp;
-    cg::grid_group grid = cg::this_grid();
-    auto const tile = cg::tiled_partition<L>(cg::this_thread_block());
-    long long const n = static_cast<long long>(p.n);
-    long long const slots = static_cast<long long>(p.slots);
-    long long const stride = static_cast<long long>(gridDim.x) * Block;
-    long long const force_blocks = (n * G + Block - 1) / Block, build_blocks = (n * L + Block - 1) / Block;
-    for (int s = 0; s < count; ++s)
-    {
-        for (long long i = static_cast<long long>(blockIdx.x) * Block + threadIdx.x; i < n; i += stride)
-            p.drift(int(i));
-        grid.sync();
-        // read after the sync, and no one clears it before the decision: one branch for all
-        if (*static_cast<int const volatile*>(p.flag) & p.mask)
-        {
-            for (long long i = static_cast<long long>(blockIdx.x) * Block + threadIdx.x; i < n; i += stride)
-                p.bin(int(i));
-            grid.sync();
-            for (long long t = static_cast<long long>(blockIdx.x) * Block + threadIdx.x; t < slots; t += stride)
-                p.sort(int(t));
-            grid.sync();
-            for (long long b = blockIdx.x; b < build_blocks; b += gridDim.x)
-                tiled_at<L>(p.build, b * Block + threadIdx.x, n, tile);
-            grid.sync();
-        }
-        for (long long b = blockIdx.x; b < force_blocks; b += gridDim.x)
-            grouped_at<G>(p.forces, b * Block + threadIdx.x, n);
-        grid.sync();
-        for (unsigned b = blockIdx.x; b < reduce_blocks; b += gridDim.x)
-        {
-            T const block_total = chunk_total<Block>(p.terms, n, chunk, b, p.init, p.op, temp);
-            combine_blocks_then<Block>(block_total, p.init, p.op, p.out, p.then, partials, ticket, temp, b,
-                                       reduce_blocks);
-            __syncthreads(); // temp is reused by the next chunk
-        }
-        grid.sync();
-    }
-}
-
-#if CUDART_VERSION >= 13000
-// The condition of a graph's IF node, from a device flag word (one thread).
-__global__ inline void set_condition_kernel(cudaGraphConditionalHandle handle, int const* flag, int mask)
-{
-    cudaGraphSetConditional(handle, (*flag & mask) ? 1u : 0u);
-}
-#endif
 } // namespace detail
 
 inline void cuda_check(cudaError_t e, char const* what)
@@ -624,46 +538,13 @@ class Thrust
     }
 
     // for_each_grouped(n, f), then transform_reduce_then(n, g, ...), where g(i) may read what
-    // f.finish(i) wrote for index i (and nothing f writes for other indices). On CUDA one
-    // kernel (detail::grouped_reduce_then_kernel) while the grid stays small enough for one
-    // block to combine the block partials quickly; elsewhere, or with fused forces off, the
-    // two launches.
+    // f.finish(i) wrote for index i: the two launches.
     template <class F, class G, class T, class Op, class Then>
     void for_each_grouped_reduce_then(std::size_t n, F const& f, G const& g, T init, Op const& op, T* out,
                                       Then const& then) const
     {
-#if SCPACK_THRUST_CUDA
-        constexpr int block = detail::kBlock;
-        constexpr unsigned max_blocks = 4096;
-        int const gs = res_->group_size;
-        unsigned const blocks = n > 0 ? detail::blocks_for(n, gs) : 1;
-        if (res_->fuse_reductions && res_->fuse_forces && blocks <= max_blocks)
-        {
-            res_->reserve(res_->partials, res_->partial_bytes, std::size_t(blocks) * sizeof(T));
-            unsigned* ticket = res_->ticket_word();
-            detail::with_width(gs, [&](auto width) {
-                detail::grouped_reduce_then_kernel<decltype(width)::value, block>
-                    <<<blocks, block, 0, res_->stream>>>((long long)n, f, g, init, op, out, then,
-                                                         static_cast<T*>(res_->partials), ticket);
-            });
-            cuda_check(cudaGetLastError(), "grouped reduce-then kernel launch");
-            return;
-        }
-#endif
         for_each_grouped(n, f);
         transform_reduce_then(n, g, init, op, out, then);
-    }
-
-    // Fuse the force pass into the reduction and decision kernel (CUDA; needs fused
-    // reductions). Off by default: on an H100 it gained 0.5% at N 6144 (benchmarks/RESULTS.md),
-    // and it sums the step in another order than the default.
-    void set_fuse_forces(bool on)
-    {
-#if SCPACK_THRUST_CUDA
-        set_graph_option(&Resources::fuse_forces, on);
-#else
-        (void)on;
-#endif
     }
 
     // Fuse reduction and decision into one kernel (CUDA; default on; off for comparison).
@@ -676,76 +557,13 @@ class Thrust
 #endif
     }
 
-    // Launches (`body`) that only matter when (*flag & mask) != 0 and check it themselves.
-    // While a graph is being captured, with conditional launches on, they go into the body of
-    // a conditional IF node, set by a one-thread kernel from the flag: a step that needs no
-    // neighbour rebuild then pays one tiny node instead of the body's kernels. Otherwise the
-    // body is launched as it is. Either way the same kernels run in the same order when the
-    // flag is set, so results are identical.
+    // Launches (`body`) that only matter when (*flag & mask) != 0 and check it themselves:
+    // launched as they are (the body's kernels return at once without a rebuild).
     template <class Body> void run_if(int const* flag, int mask, Body const& body) const
     {
-#if SCPACK_THRUST_CUDA
-#if CUDART_VERSION >= 13000 // the capture-to-graph and edge-data forms used here (CUDA 13 API)
-        if (res_->capturing && res_->conditional)
-        {
-            cudaStream_t const main = res_->stream;
-            cudaStreamCaptureStatus status{};
-            cudaGraph_t graph = nullptr;
-            cudaGraphNode_t const* deps = nullptr;
-            cudaGraphEdgeData const* edges = nullptr;
-            std::size_t ndeps = 0;
-            cuda_check(cudaStreamGetCaptureInfo(main, &status, nullptr, &graph), "capture info");
-            cudaGraphConditionalHandle handle{};
-            cuda_check(cudaGraphConditionalHandleCreate(&handle, graph, 0, 0), "conditional handle");
-            detail::set_condition_kernel<<<1, 1, 0, main>>>(handle, flag, mask);
-            cuda_check(cudaGetLastError(), "set-condition kernel launch");
-            cuda_check(cudaStreamGetCaptureInfo(main, &status, nullptr, &graph, &deps, &edges, &ndeps), "capture info");
-            cudaGraphNodeParams params{};
-            params.type = cudaGraphNodeTypeConditional;
-            params.conditional.handle = handle;
-            params.conditional.type = cudaGraphCondTypeIf;
-            params.conditional.size = 1;
-            cudaGraphNode_t node = nullptr;
-            cuda_check(cudaGraphAddNode(&node, graph, deps, edges, ndeps, &params), "conditional node");
-            cuda_check(cudaStreamUpdateCaptureDependencies(main, &node, nullptr, 1, cudaStreamSetCaptureDependencies),
-                       "capture dependencies");
-            // capture the body into the node's graph, through a second stream
-            if (!res_->side_stream)
-                cuda_check(cudaStreamCreate(&res_->side_stream), "cudaStreamCreate");
-            cuda_check(cudaStreamBeginCaptureToGraph(res_->side_stream, params.conditional.phGraph_out[0], nullptr,
-                                                     nullptr, 0, cudaStreamCaptureModeThreadLocal),
-                       "begin body capture");
-            res_->stream = res_->side_stream;
-            try
-            {
-                body();
-            }
-            catch (...)
-            {
-                res_->stream = main;
-                throw;
-            }
-            res_->stream = main;
-            cudaGraph_t body_graph = nullptr;
-            cuda_check(cudaStreamEndCapture(res_->side_stream, &body_graph), "end body capture");
-            return;
-        }
-#endif
-#else
         (void)flag;
         (void)mask;
-#endif
         body();
-    }
-
-    // Conditional launches in graphs (CUDA 13; see run_if; older toolkits launch the body).
-    void set_conditional_launches(bool on)
-    {
-#if SCPACK_THRUST_CUDA
-        set_graph_option(&Resources::conditional, on);
-#else
-        (void)on;
-#endif
     }
 
     // A batch of `count` identical steps. On CUDA the batch is captured once per
@@ -800,45 +618,6 @@ class Thrust
 #endif
     }
 
-    // `count` steps of a StepProgram (minimize/step_program.hpp). On CUDA, with persistent
-    // steps on, one cooperative kernel runs them all (detail::program_steps_kernel) where it
-    // computes what the launches would: the default launch shapes (force groups of 8, fused
-    // reductions, the force pass not fused) and a neighbour build of 32 lanes (tile_width: a
-    // hint of 32, or N below the GPU's resident threads / 16, ~17,000 rods on an H100).
-    // Otherwise run_steps(step).
-    using runs_step_programs = void; // see minimize/step_program.hpp
-    template <class P, class Step>
-    void run_program_steps(int count, std::uint64_t generation, P const& program, Step const& step) const
-    {
-#if SCPACK_THRUST_CUDA
-        if (count > 0 && launch_program_steps(count, program))
-            return;
-#endif
-        run_steps(count, generation, step);
-    }
-
-    // Persistent kernels launched so far (0 off CUDA): tells tests and benchmarks which path ran.
-    long long persistent_launches() const
-    {
-#if SCPACK_THRUST_CUDA
-        return res_->persistent_launches;
-#else
-        return 0;
-#endif
-    }
-
-    // Run program steps in one persistent kernel where it applies (CUDA). Off by default: on
-    // an H100 it gave the same trajectory bit for bit at the same speed (within 2% at N 3072 to
-    // 1e4), which showed that a step's time is its passes, not its launches.
-    void set_persistent_steps(bool on)
-    {
-#if SCPACK_THRUST_CUDA
-        res_->persistent = on;
-#else
-        (void)on;
-#endif
-    }
-
   private:
     // Held for the duration of each launch that may reach an OpenMP loop (see OmpThreadScope).
     OmpThreadScope thread_scope() const { return OmpThreadScope(threads()); }
@@ -877,41 +656,6 @@ class Thrust
         chunk = chunk < block ? block : chunk;
         return {chunk, unsigned(m > 0 ? (m + chunk - 1) / chunk : 1)};
     }
-
-    // The persistent kernel for `count` steps, if it applies and the GPU can hold its grid.
-    template <class P> bool launch_program_steps(int count, P const& program) const
-    {
-        constexpr int G = 8, L = 32, block = detail::kBlock;
-        static_assert(block == detail::kReduceBlock, "the kernel's reduction needs the reduce launch's block");
-        if (!res_->persistent || res_->group_size != G || !res_->fuse_reductions || res_->fuse_forces ||
-            res_->tile_lanes == 1 || tile_width(program.n, program.build_lanes) != L || program.n == 0 ||
-            !res_->cooperative())
-            return false;
-        auto kernel = detail::program_steps_kernel<G, L, block, P>;
-        int per_sm = 0;
-        cuda_check(cudaOccupancyMaxActiveBlocksPerMultiprocessor(&per_sm, kernel, block, 0), "occupancy");
-        if (per_sm == 0)
-            return false;
-        using T = typename P::Sum;
-        auto const [chunk, reduce_blocks] = reduce_layout(program.n);
-        res_->reserve(res_->partials, res_->partial_bytes, std::size_t(reduce_blocks) * sizeof(T));
-        unsigned* ticket = res_->ticket_word();
-        // no more blocks than the widest pass has
-        long long const widest = std::max({static_cast<long long>(detail::blocks_for(program.n, L)),
-                                           static_cast<long long>((program.slots + block - 1) / block),
-                                           static_cast<long long>(reduce_blocks)});
-        unsigned const blocks = unsigned(std::min<long long>(widest, static_cast<long long>(per_sm) * res_->sms()));
-        T* partials = static_cast<T*>(res_->partials);
-        long long chunk_arg = chunk;
-        unsigned reduce_arg = reduce_blocks;
-        P prog = program;
-        void* args[] = {&count, &prog, &partials, &ticket, &chunk_arg, &reduce_arg};
-        cuda_check(cudaLaunchCooperativeKernel(reinterpret_cast<void const*>(kernel), dim3(blocks), dim3(block), args, 0,
-                                               res_->stream),
-                   "persistent steps kernel launch");
-        ++res_->persistent_launches;
-        return true;
-    }
 #endif
 
     // Shared by copies of the backend (the Minimizer holds one by value).
@@ -926,19 +670,12 @@ class Thrust
         int group_size = 8;
         int tile_lanes = 0;
         bool fuse_reductions = true;
-        bool conditional = false;
-        cudaStream_t side_stream = nullptr; // captures the bodies of conditional nodes
         void* partials = nullptr;
         std::size_t partial_bytes = 0;
         void* ticket = nullptr; // unsigned, for the one-kernel reductions
         std::size_t ticket_bytes = 0;
-        bool fuse_forces = false;
         bool thrust_for_each = false;
-        bool persistent = false; // no gain on an H100 (benchmarks/RESULTS.md 1a)
-        long long persistent_launches = 0;
         long long resident = 0; // threads the GPU holds at once (SMs x threads per SM)
-        int sm_count = 0;
-        bool cooperative_launch = false;
         std::uint64_t graph_generation = ~std::uint64_t(0);
         std::map<int, cudaGraphExec_t> graphs;
 
@@ -959,27 +696,14 @@ class Thrust
             query_device();
             return resident;
         }
-        int sms()
-        {
-            query_device();
-            return sm_count;
-        }
-        bool cooperative()
-        {
-            query_device();
-            return cooperative_launch;
-        }
         void query_device()
         {
             if (resident != 0)
                 return;
-            int dev = 0, count = 0, per_sm = 0, coop = 0;
+            int dev = 0, count = 0, per_sm = 0;
             cuda_check(cudaGetDevice(&dev), "cudaGetDevice");
             cuda_check(cudaDeviceGetAttribute(&count, cudaDevAttrMultiProcessorCount, dev), "SM count");
             cuda_check(cudaDeviceGetAttribute(&per_sm, cudaDevAttrMaxThreadsPerMultiProcessor, dev), "threads/SM");
-            cuda_check(cudaDeviceGetAttribute(&coop, cudaDevAttrCooperativeLaunch, dev), "cooperative launch");
-            sm_count = count;
-            cooperative_launch = coop != 0;
             resident = static_cast<long long>(count) * per_sm;
         }
 
@@ -1014,8 +738,6 @@ class Thrust
                 cudaFree(partials);
             if (ticket)
                 cudaFree(ticket);
-            if (side_stream)
-                cudaStreamDestroy(side_stream);
             if (stream)
                 cudaStreamDestroy(stream);
         }

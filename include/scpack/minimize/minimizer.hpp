@@ -5,10 +5,8 @@
 // One step is a fixed sequence of backend launches with no host decision in it:
 //   Drift -> BinRods -> SortCells -> BuildVerlet -> PairForces(+kick) -> reduce, then Decide
 // (the three neighbour kernels return at once unless a rebuild is flagged on the device; they
-// go through run_if, which the CUDA backend can turn into a conditional graph node; the last
-// three go through for_each_grouped_reduce_then, which it can make one kernel). The undamped
-// step is also written down as data (minimize/step_program.hpp), so that a backend can run a
-// whole batch of steps in one kernel (the CUDA backend's persistent steps).
+// go through run_if; in the undamped step the last three go through
+// for_each_grouped_reduce_then).
 // The host looks at the device state once per `check_interval` steps: that is when overflow
 // flags are handled (restore the batch's snapshot, grow, repeat) and convergence is judged.
 //
@@ -22,7 +20,6 @@
 //   upload(std::vector<T> const&, vector<T>&);  download(vector<T> const&, std::vector<T>&);
 //   read(T const*) -> T;  write(T*, T);  copy(vector<T> const&, vector<T>&);
 //   run_if(int const* flag, int mask, body);  run_steps(count, key, step);  name(), device()
-//   optional: run_program_steps(count, key, program, step) (minimize/step_program.hpp)
 
 #include <algorithm>
 #include <chrono>
@@ -50,7 +47,6 @@
 #include "scpack/kernels/reorder.hpp"
 #include "scpack/minimize/fire.hpp"
 #include "scpack/minimize/status.hpp"
-#include "scpack/minimize/step_program.hpp"
 #include "scpack/neighbor/cell_grid.hpp"
 #include "scpack/packing.hpp"
 
@@ -793,25 +789,16 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
                                                                kernels::FinishRebuild{be_.data(flags_)}};
     }
 
-    // The undamped step as data (minimize/step_program.hpp): drift, the guarded rebuild,
-    // forces with the kick, the step's sums and the policy's decision.
-    auto step_program()
-    {
-        return StepProgram<kernels::Drift<Real>, kernels::BinRods<Real>, kernels::SortCells, kernels::BuildVerlet<Real>,
-                           kernels::PairForces<Real, false, true>, kernels::StepSumsOf<Real>, StepSums<Real>,
-                           CombineStepSums<Real>, decltype(decide_pass())>{
-            n_,           sort_slots(), build_lanes_, be_.data(flags_), int(REBUILD_NEEDED),
-            drift_pass(), bin_pass(),   sort_pass(),  build_pass(),     pair_forces_pass<false, true>(),
-            step_terms(), StepSums<Real>{}, CombineStepSums<Real>{}, be_.data(sums_), decide_pass()};
-    }
-
     bool damped() const { return prm_.contact.c_n > 0; }
 
     void step()
     {
-        if (!damped()) // forces with the kick, then reductions and decision (one kernel if the backend fuses)
+        if (!damped()) // drift, the guarded rebuild, forces with the kick, then the step's sums and decision
         {
-            launch_step(be_, step_program());
+            be_.for_each(n_, drift_pass());
+            be_.run_if(be_.data(flags_), int(REBUILD_NEEDED), [this] { build_neighbors(); });
+            be_.for_each_grouped_reduce_then(n_, pair_forces_pass<false, true>(), step_terms(), StepSums<Real>{},
+                                             CombineStepSums<Real>{}, be_.data(sums_), decide_pass());
             return;
         }
         // damping reads neighbours' velocities: kick after all forces
@@ -823,28 +810,13 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
                                   decide_pass());
     }
 
-    // `count` steps through the backend: as a program of steps where the backend can run one
-    // (the CUDA backend's persistent kernel), else as captured launches.
-    void run_steps_on_backend(int count)
-    {
-        if constexpr (runs_step_programs<Backend>::value)
-        {
-            if (!damped())
-            {
-                be_.run_program_steps(count, generation_, step_program(), [this] { step(); });
-                return;
-            }
-        }
-        be_.run_steps(count, generation_, [this] { step(); });
-    }
-
     // `count` steps; on a buffer overflow the batch is repeated from its snapshot.
     void run_batch(int count)
     {
         snapshot();
         while (true)
         {
-            run_steps_on_backend(count);
+            be_.run_steps(count, generation_, [this] { step(); });
             if (!handle_overflow())
                 return;
             restore_snapshot();
