@@ -19,3 +19,24 @@ if command -v nvcc >/dev/null 2>&1 || [ -x /usr/local/cuda/bin/nvcc ]; then extr
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSCPACK_ENABLE_TESTS=ON "${extra[@]}" "$@"
 cmake --build build -j"$(nproc)"
+
+# Python tools (campaigns/, tools/sc_analyze/plot/): a venv at .venv with requirements.txt.
+# Skip with SCPACK_NO_VENV=1. Debian's python3 needs python3-venv for `python3 -m venv`.
+# Not fatal: the C++ library, tools and tests do not need it (the campaign test then skips).
+if [ -z "${SCPACK_NO_VENV:-}" ]; then
+  (
+    set -e
+    if [ ! -x .venv/bin/python ]; then
+      if ! python3 -c 'import ensurepip, venv' >/dev/null 2>&1; then
+        SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+        $SUDO apt-get update -qq
+        DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq python3-venv
+      fi
+      python3 -m venv .venv
+    fi
+    [ -f .venv/.gitignore ] || echo '*' > .venv/.gitignore   # keep the venv out of git
+    if ! .venv/bin/python -c 'import signac, flow, matplotlib, h5py, numpy' >/dev/null 2>&1; then
+      .venv/bin/python -m pip install -q --disable-pip-version-check -r requirements.txt
+    fi
+  ) || echo "bootstrap.sh: warning: the Python venv (.venv, requirements.txt) could not be set up; campaigns and figures need it"
+fi

@@ -93,3 +93,12 @@ endif()
 if(SCPACK_ENABLE_TOOLS)
   add_subdirectory(analyze)
 endif()
+
+# The small campaign's CI-sized variant end to end (signac-flow): init, run, interrupt, resume,
+# sc_analyze, figures, and a check that the plotted numbers are the analysed ones. Needs the
+# venv of scripts/bootstrap.sh (.venv); exit 77 (skipped) without it.
+if(SCPACK_ENABLE_TOOLS)
+  add_test(NAME campaign_tiny
+    COMMAND bash ${PROJECT_SOURCE_DIR}/campaigns/small/ci_test.sh $<TARGET_FILE:sc_jam> $<TARGET_FILE:sc_analyze>)
+  set_tests_properties(campaign_tiny PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS campaign)
+endif()

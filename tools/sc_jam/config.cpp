@@ -284,7 +284,8 @@ std::vector<Key> const& keys()
             "also strain by -dgamma from the same start and fit both branches (the central estimate)",
             [](Settings& s, json const& v) { s.protocol.both_signs = v.get<bool>(); },
             [](Settings const& s) { return json(s.protocol.both_signs); }},
-        INT("protocol", "max_steps_per_step", 2000000, "FIRE step cap of each step's minimisation (>= 1)",
+        INT("protocol", "max_steps_per_step", 100000,
+            "FIRE step cap of each step's minimisation; a step reaching it is recorded not_converged (>= 1)",
             protocol.max_steps_per_step),
     };
     return k;

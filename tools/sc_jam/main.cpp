@@ -107,8 +107,8 @@ void print_response(Response const& r)
     }
     if (long long const bad = unconverged_steps(r))
         std::cout << "  warning: " << bad << " protocol step(s) did not converge to protocol.residual_tol; their "
-                  << "stresses carry the minimiser's error (docs/moduli.md: the linear_theta rule can floor "
-                  << "above it; smooth_theta reaches it)\n";
+                  << "stresses carry the minimiser's error (docs/moduli.md: far above jamming a step can need "
+                  << "more than protocol.max_steps_per_step, and the linear_theta rule can floor above the tolerance)\n";
 }
 
 // libgomp spins 300,000 rounds (~3 ms) at every barrier before it sleeps. A run is thousands

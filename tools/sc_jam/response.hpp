@@ -19,7 +19,7 @@ struct ProtocolSettings
     double dgamma = 1e-5;
     double residual_tol = 1e-6; // of each response step's minimisation (docs/moduli.md)
     bool both_signs = false;
-    long long max_steps_per_step = 2000000;
+    long long max_steps_per_step = 100000;
 };
 
 struct Response

@@ -37,7 +37,7 @@ struct ResponseParams
     int steps = 8;              // strain steps per branch (>= 1)
     double dgamma = 1e-5;       // strain per step (> 0)
     bool both_signs = false;    // also -dgamma from the same start; the fit spans both branches
-    long long max_steps_per_step = 2000000; // FIRE step cap of each minimisation
+    long long max_steps_per_step = 100000; // FIRE step cap of each minimisation (docs/moduli.md)
 };
 
 // The record after one strain step (step 0: the start, minimised).

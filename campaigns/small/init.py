@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""Create the state points of the small scpack campaign (one signac job each).
+
+    python init.py            # the small campaign: alpha 4, 6, 10; 3 phi each; 2 seeds; N ~ 1000
+    python init.py --tiny     # a CI-sized campaign (alpha 2 and 4, N 256-384, 3 phi, one seed), < 1 min
+    python init.py --list     # print the state points, create nothing
+
+SCPACK_TINY=1 is the same as --tiny; SCPACK_CAMPAIGN_ROOT=DIR puts the project (its workspace/)
+in DIR instead of this folder. Running it again adds only the state points that are missing.
+
+The box rule. sc_jam requires the cubic edge to be at least scene.min_box_over_length times the
+longest cylinder length alpha * 1.4 (the paper's 3). At alpha 4 N = 1000 and at alpha 6
+N = 1080 meet it at every phi here (edge / l_max >= 3.0). At alpha 10 it would need N ~ 2100 (twice the time), so
+the small campaign runs N = 1100 with min_box_over_length = 2.2 (edge / l_max = 2.31-2.47; N =
+1000 fails sc_jam's minimum-image limit at phi 0.51): a
+finite-size compromise for a quick campaign, recorded in the state point; campaigns/paper keeps
+3. The tiny campaign relaxes it to 2.0 (alpha 4, N 384: edge / l_max ~ 2.8); its N is the
+smallest that passes sc_jam's minimum-image limit edge / 2 > l_max + d_max + skin.
+"""
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+
+import scpack_flow  # noqa: E402
+
+RULE = dict(near_parallel_rule="smooth_theta", theta_thres=0.1)  # docs/moduli.md: smooth_theta
+
+# alpha: (N, min_box_over_length, phi values). phi_J (N = 1000, smooth_theta, measured): see
+# campaigns/README.md; the phi are chosen above it, from moderately close to far above.
+SMALL = {
+    4.0: (1000, 3.0, [0.64, 0.67, 0.71]),
+    6.0: (1080, 3.0, [0.56, 0.60, 0.64]),
+    10.0: (1100, 2.2, [0.44, 0.47, 0.51]),
+}
+SMALL_SEEDS = [1, 2]
+
+TINY = {
+    2.0: (256, 2.0, [0.72, 0.74, 0.76]),
+    4.0: (384, 2.0, [0.66, 0.68, 0.70]),
+}
+TINY_SEEDS = [1]
+
+
+def statepoints(tiny):
+    table, seeds = (TINY, TINY_SEEDS) if tiny else (SMALL, SMALL_SEEDS)
+    points = []
+    for alpha, (N, min_box, phis) in table.items():
+        for phi in phis:
+            ratio = scpack_flow.box_over_length(alpha, phi, N)
+            assert ratio >= min_box, (alpha, phi, N, ratio, min_box)
+            assert scpack_flow.min_image_ok(alpha, phi, N), ("minimum image", alpha, phi, N)
+            for seed in seeds:
+                points.append(scpack_flow.make_statepoint(alpha=alpha, phi=phi, seed=seed, N=N,
+                                                          min_box_over_length=min_box, backend="omp",
+                                                          protocol="bulk,shear", **RULE))
+    return points
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--tiny", action="store_true", default=os.environ.get("SCPACK_TINY", "") not in ("", "0"),
+                    help="the CI-sized campaign (also SCPACK_TINY=1)")
+    ap.add_argument("--list", action="store_true", help="print the state points and create nothing")
+    args = ap.parse_args()
+    points = statepoints(args.tiny)
+    if args.list:
+        for sp in points:
+            print(sp)
+        print(f"{len(points)} state points")
+        return
+    import signac
+
+    root = os.environ.get("SCPACK_CAMPAIGN_ROOT", str(HERE))
+    project = signac.init_project(root)
+    new = 0
+    for sp in points:
+        job = project.open_job(sp)
+        if job not in project:
+            new += 1
+        job.init()
+    print(f"{project.path}: {len(points)} state points ({new} new), {len(project)} jobs in the workspace")
+
+
+if __name__ == "__main__":
+    main()

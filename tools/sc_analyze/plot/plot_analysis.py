@@ -1,0 +1,382 @@
+#!/usr/bin/env python3
+"""Figures of an sc_analyze JSON (tools/sc_analyze/README.md documents the JSON).
+
+    python plot_analysis.py analysis.json --plot DIR [--quiet]
+
+Writes into DIR, for each figure whose data are in the JSON, NAME.png and NAME.pdf:
+
+  phi_alpha       the (alpha, phi) state points coloured by z, with phi = 4/alpha and
+                  phi = (1 + (alpha^2/4) / (alpha + 2/3))^-1
+  end_fraction    z_e/z vs alpha (per packing, and the per-alpha mean +- its error) with the
+                  random baseline 1/(1 + alpha)
+  pressure        p vs z, and p vs dz (log-log) with the fitted p = prefactor dz^t per alpha
+  f_dz            f vs dz with the fitted line f = f_0 + slope dz per alpha, and f_0(alpha)
+                  with its error and the fitted f_0 = prefactor alpha^-x
+  overlap         <delta^2> vs dz (log-log)
+  moduli          K, mu and mu alpha^2 vs dz (log-log), with their standard errors
+
+One colour per alpha throughout. A figure (or a panel) whose data are missing is skipped with a
+note on stderr, not an error. DIR/plotted.json records every array drawn (x, y, errors, and
+the path of each point's packing), so that check_plot.py can compare it with the JSON.
+Exit codes: 0 written (possibly with notes), 2 the JSON is unreadable or not an sc_analyze file.
+"""
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+FIGURES = ("phi_alpha", "end_fraction", "pressure", "f_dz", "overlap", "moduli")
+
+
+def _num(x):
+    """A JSON number as float (null -> nan)."""
+    return float("nan") if x is None else float(x)
+
+
+def _finite(*xs):
+    return all(x is not None and math.isfinite(x) for x in xs)
+
+
+class Recorder:
+    """Keeps what was drawn: figure -> series name -> {x, y, xerr, yerr, paths}."""
+
+    def __init__(self):
+        self.data = {}
+        self.notes = []
+
+    def add(self, fig, name, x, y, yerr=None, paths=None, xerr=None):
+        rec = {"x": [float(v) for v in x], "y": [float(v) for v in y]}
+        if yerr is not None:
+            rec["yerr"] = [None if not math.isfinite(v) else float(v) for v in yerr]
+        if xerr is not None:
+            rec["xerr"] = [None if not math.isfinite(v) else float(v) for v in xerr]
+        if paths is not None:
+            rec["paths"] = list(paths)
+        self.data.setdefault(fig, {})[name] = rec
+
+    def note(self, msg):
+        self.notes.append(msg)
+
+
+def alpha_colors(alphas):
+    cmap = plt.get_cmap("viridis")
+    alphas = sorted(set(alphas))
+    n = max(len(alphas) - 1, 1)
+    return {a: cmap(0.9 * i / n) for i, a in enumerate(alphas)}
+
+
+def packings_by_alpha(doc):
+    groups = {}
+    for p in doc.get("packings", []):
+        groups.setdefault(round(float(p["alpha"]), 6), []).append(p)
+    return dict(sorted(groups.items()))
+
+
+def _tidy_log_axes(fig):
+    """Plain tick labels (0.6, 2, 0.01) on log axes; minor labels too where an axis spans
+    less than a decade (otherwise matplotlib labels such axes 6x10^-1 or not at all)."""
+    from matplotlib.ticker import FuncFormatter, NullFormatter
+
+    fmt = FuncFormatter(lambda v, _: f"{v:g}")
+    for ax in fig.axes:
+        for axis, scale, lim in ((ax.xaxis, ax.get_xscale(), ax.get_xlim()), (ax.yaxis, ax.get_yscale(), ax.get_ylim())):
+            if scale != "log" or lim[0] <= 0:
+                continue
+            axis.set_major_formatter(fmt)
+            axis.set_minor_formatter(fmt if lim[1] / lim[0] < 10 else NullFormatter())
+            axis.set_tick_params(which="minor", labelsize=7)
+
+
+def _save(fig, outdir, name, written):
+    _tidy_log_axes(fig)
+    for ext in ("png", "pdf"):
+        path = Path(outdir) / f"{name}.{ext}"
+        fig.savefig(path, dpi=120 if ext == "png" else None, bbox_inches="tight")
+        written.append(str(path))
+    plt.close(fig)
+
+
+def _errorbar(ax, x, y, yerr, color, label, marker="o", xerr=None):
+    yerr_arr = None if yerr is None else np.array([0.0 if not math.isfinite(v) else v for v in yerr])
+    xerr_arr = None if xerr is None else np.array([0.0 if not math.isfinite(v) else v for v in xerr])
+    if (yerr_arr is not None and np.any(yerr_arr > 0)) or (xerr_arr is not None and np.any(xerr_arr > 0)):
+        ax.errorbar(x, y, yerr=yerr_arr, xerr=xerr_arr, fmt=marker, color=color, label=label, capsize=3, ms=5)
+    else:
+        ax.plot(x, y, marker, color=color, label=label, ms=5)
+
+
+def fig_phi_alpha(doc, rec, colors, outdir, written):
+    pk = doc.get("packings", [])
+    pts = [(p["alpha"], p["phi"], p["z"], p["path"]) for p in pk if _finite(p.get("alpha"), p.get("phi"), p.get("z"))]
+    if not pts:
+        rec.note("phi_alpha: skipped (no packing with alpha, phi and z)")
+        return
+    a, phi, z, paths = (list(t) for t in zip(*pts))
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    sc = ax.scatter(a, phi, c=z, cmap="plasma", s=40, edgecolors="k", linewidths=0.5, zorder=3)
+    fig.colorbar(sc, ax=ax, label="z")
+    rec.add("phi_alpha", "points", a, phi, paths=paths)
+    rec.data["phi_alpha"]["points"]["z"] = [float(v) for v in z]
+    amin, amax = max(min(a) * 0.7, 0.5), max(a) * 1.4
+    grid = np.geomspace(amin, amax, 200)
+    ax.plot(grid, np.minimum(4.0 / grid, 1.0), "k--", label=r"$\phi = 4/\alpha$")
+    ax.plot(grid, 1.0 / (1.0 + (grid**2 / 4.0) / (grid + 2.0 / 3.0)), "k:",
+            label=r"$\phi = [1 + (\alpha^2/4)/(\alpha + 2/3)]^{-1}$")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(r"aspect ratio $\alpha$")
+    ax.set_ylabel(r"$\phi$")
+    ax.set_ylim(min(phi) * 0.7, min(1.0, max(phi) * 1.3))
+    ax.legend(fontsize=8)
+    ax.set_title("state points")
+    _save(fig, outdir, "phi_alpha", written)
+
+
+def fig_end_fraction(doc, rec, colors, outdir, written):
+    groups = packings_by_alpha(doc)
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    drew = False
+    for a, pk in groups.items():
+        sel = [p for p in pk if _finite(p.get("z"), p.get("z_e")) and p["z"] > 0]
+        if sel:
+            x = [a] * len(sel)
+            y = [p["z_e"] / p["z"] for p in sel]
+            ax.plot(x, y, ".", color=colors[a], alpha=0.5, ms=6)
+            rec.add("end_fraction", f"packings alpha={a:g}", x, y, paths=[p["path"] for p in sel])
+            drew = True
+    means = [(g["alpha"], g["end_fraction"]) for g in doc.get("by_alpha", [])
+             if g.get("end_fraction") and _finite(g["end_fraction"].get("mean"))]
+    for a, ef in means:
+        _errorbar(ax, [a], [ef["mean"]], [_num(ef.get("err"))], colors.get(round(a, 6), "k"), f"α = {a:g}", "s")
+        rec.add("end_fraction", f"mean alpha={a:g}", [a], [ef["mean"]], yerr=[_num(ef.get("err"))],
+                paths=ef.get("paths"))
+        drew = True
+    if not drew:
+        plt.close(fig)
+        rec.note("end_fraction: skipped (no packing with z > 0)")
+        return
+    alphas = list(groups)
+    grid = np.geomspace(max(min(alphas) * 0.7, 0.3), max(alphas) * 1.4, 100)
+    ax.plot(grid, 1.0 / (1.0 + grid), "k--", label=r"random: $1/(1+\alpha)$")
+    ax.set_xscale("log")
+    ax.set_xlabel(r"$\alpha$")
+    ax.set_ylabel(r"$z_e / z$")
+    ax.legend(fontsize=8)
+    ax.set_title("share of end contacts")
+    _save(fig, outdir, "end_fraction", written)
+
+
+def _fit_by_alpha(doc, key):
+    return {round(float(g["alpha"]), 6): g.get(key) or {} for g in doc.get("by_alpha", [])}
+
+
+def fig_pressure(doc, rec, colors, outdir, written):
+    groups = packings_by_alpha(doc)
+    fits = _fit_by_alpha(doc, "pressure_power_law")
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.5))
+    drew = False
+    for a, pk in groups.items():
+        sel = [p for p in pk if _finite(p.get("z"), p.get("p")) and p["p"] > 0]
+        if sel:
+            ax1.plot([p["z"] for p in sel], [p["p"] for p in sel], "o", color=colors[a], label=f"α = {a:g}")
+            rec.add("pressure", f"p_vs_z alpha={a:g}", [p["z"] for p in sel], [p["p"] for p in sel],
+                    paths=[p["path"] for p in sel])
+            drew = True
+        sel = [p for p in pk if _finite(p.get("dz"), p.get("p")) and p["p"] > 0 and p["dz"] > 0]
+        if sel:
+            x = [p["dz"] for p in sel]
+            y = [p["p"] for p in sel]
+            ax2.plot(x, y, "o", color=colors[a], label=f"α = {a:g}")
+            rec.add("pressure", f"p_vs_dz alpha={a:g}", x, y, paths=[p["path"] for p in sel])
+            fit = fits.get(a, {})
+            if _finite(fit.get("t"), fit.get("prefactor")):
+                g = np.geomspace(min(x) / 1.2, max(x) * 1.2, 50)
+                t_err = _num(fit.get("t_err"))
+                ax2.plot(g, fit["prefactor"] * g ** fit["t"], "-", color=colors[a],
+                         label=f"  t = {fit['t']:.2f} ± {t_err:.2f}")
+                rec.add("pressure", f"fit alpha={a:g}", [fit["t"]], [fit["prefactor"]], yerr=[t_err])
+            else:
+                rec.note(f"pressure: no fit drawn at alpha {a:g} ({fit.get('reason', 'no fit in the JSON')})")
+    if not drew:
+        plt.close(fig)
+        rec.note("pressure: skipped (no packing with p > 0)")
+        return
+    for ax in (ax1, ax2):
+        ax.set_yscale("log")
+        ax.set_ylabel("p")
+        ax.legend(fontsize=8)
+    ax1.set_xlabel("z")
+    ax2.set_xscale("log")
+    ax2.set_xlabel(r"$\Delta z = z - z_c$")
+    ax1.set_title("pressure vs contact number")
+    ax2.set_title(r"$p = p_0\, \Delta z^{t}$")
+    _save(fig, outdir, "pressure", written)
+
+
+def fig_f_dz(doc, rec, colors, outdir, written):
+    groups = packings_by_alpha(doc)
+    fits = _fit_by_alpha(doc, "f0")
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.5))
+    drew = False
+    for a, pk in groups.items():
+        sel = [p for p in pk if _finite(p.get("dz"), p.get("f"))]
+        if not sel:
+            continue
+        x = [p["dz"] for p in sel]
+        y = [p["f"] for p in sel]
+        ax1.plot(x, y, "o", color=colors[a], label=f"α = {a:g}")
+        rec.add("f_dz", f"f_vs_dz alpha={a:g}", x, y, paths=[p["path"] for p in sel])
+        drew = True
+        fit = fits.get(a, {})
+        if _finite(fit.get("f0"), fit.get("slope")):
+            g = np.linspace(0.0, max(x) * 1.1, 50)
+            ax1.plot(g, fit["f0"] + fit["slope"] * g, "-", color=colors[a])
+            rec.add("f_dz", f"line alpha={a:g}", [fit["f0"]], [fit["slope"]])
+        else:
+            rec.note(f"f_dz: no f_0 line at alpha {a:g} ({fit.get('reason', 'no fit in the JSON')})")
+    if not drew:
+        plt.close(fig)
+        rec.note("f_dz: skipped (no packing with f and dz)")
+        return
+    ax1.set_xlabel(r"$\Delta z$")
+    ax1.set_ylabel("f")
+    ax1.set_xlim(left=0)
+    ax1.legend(fontsize=8)
+    ax1.set_title(r"$f = f_0 + s\, \Delta z$")
+    f0s = [(a, f["f0"], _num(f.get("f0_err"))) for a, f in fits.items() if _finite(f.get("f0"))]
+    if f0s:
+        for a, f0, err in f0s:
+            _errorbar(ax2, [a], [f0], [err], colors.get(a, "k"), f"α = {a:g}", "s")
+        rec.add("f_dz", "f0_vs_alpha", [t[0] for t in f0s], [t[1] for t in f0s], yerr=[t[2] for t in f0s])
+        law = (doc.get("across_alpha") or {}).get("f0_power_law") or {}
+        if _finite(law.get("x"), law.get("prefactor")):
+            g = np.geomspace(min(t[0] for t in f0s) / 1.2, max(t[0] for t in f0s) * 1.2, 50)
+            ax2.plot(g, law["prefactor"] * g ** (-law["x"]), "k-",
+                     label=f"$f_0 \\propto \\alpha^{{-x}}$, x = {law['x']:.2f} ± {_num(law.get('x_err')):.2f}")
+            rec.add("f_dz", "f0_power_law", [law["x"]], [law["prefactor"]], yerr=[_num(law.get("x_err"))])
+        else:
+            rec.note(f"f_dz: no f_0(alpha) power law ({law.get('reason', 'not in the JSON')})")
+        ax2.set_xscale("log")
+        ax2.set_yscale("log")
+        ax2.legend(fontsize=8)
+    else:
+        ax2.text(0.5, 0.5, "no fitted f_0", ha="center", va="center", transform=ax2.transAxes)
+        rec.note("f_dz: f_0(alpha) panel empty (no alpha with a fitted f_0)")
+    ax2.set_xlabel(r"$\alpha$")
+    ax2.set_ylabel(r"$f_0$")
+    ax2.set_title(r"$f_0(\alpha)$")
+    _save(fig, outdir, "f_dz", written)
+
+
+def fig_overlap(doc, rec, colors, outdir, written):
+    groups = packings_by_alpha(doc)
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    drew = False
+    for a, pk in groups.items():
+        sel = [p for p in pk if _finite(p.get("dz"), p.get("mean_sq_overlap")) and p["dz"] > 0 and p["mean_sq_overlap"] > 0]
+        if sel:
+            x = [p["dz"] for p in sel]
+            y = [p["mean_sq_overlap"] for p in sel]
+            ax.plot(x, y, "o", color=colors[a], label=f"α = {a:g}")
+            rec.add("overlap", f"alpha={a:g}", x, y, paths=[p["path"] for p in sel])
+            drew = True
+    if not drew:
+        plt.close(fig)
+        rec.note("overlap: skipped (no packing with dz > 0 and <delta^2> > 0)")
+        return
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(r"$\Delta z$")
+    ax.set_ylabel(r"$\langle \delta^2 \rangle$")
+    ax.legend(fontsize=8)
+    ax.set_title("mean squared overlap")
+    _save(fig, outdir, "overlap", written)
+
+
+def fig_moduli(doc, rec, colors, outdir, written):
+    groups = packings_by_alpha(doc)
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
+    panels = [("K", "bulk", "K", 0), ("mu", "shear", "mu", 0), ("mu_alpha2", "shear", "mu", 2)]
+    drew_any = False
+    for ax, (name, section, key, power) in zip(axes, panels):
+        drew = False
+        for a, pk in groups.items():
+            sel = [p for p in pk if p.get(section) and _finite(p[section].get(key), p.get("dz"))
+                   and p["dz"] > 0 and p[section][key] > 0]
+            if not sel:
+                continue
+            scale = a**power
+            x = [p["dz"] for p in sel]
+            y = [p[section][key] * scale for p in sel]
+            err = [_num(p[section].get(key + "_err")) * scale for p in sel]
+            _errorbar(ax, x, y, err, colors[a], f"α = {a:g}")
+            rec.add("moduli", f"{name} alpha={a:g}", x, y, yerr=err, paths=[p["path"] for p in sel])
+            drew = drew_any = True
+        label = {"K": "K", "mu": r"$\mu$", "mu_alpha2": r"$\mu\, \alpha^2$"}[name]
+        if drew:
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.legend(fontsize=8)
+        else:
+            ax.text(0.5, 0.5, f"no fitted {key}", ha="center", va="center", transform=ax.transAxes)
+            rec.note(f"moduli: panel {name} empty (no packing with a fitted {key} > 0 and dz > 0)")
+        ax.set_xlabel(r"$\Delta z$")
+        ax.set_ylabel(label)
+        ax.set_title(label + r" vs $\Delta z$")
+    if not drew_any:
+        plt.close(fig)
+        rec.note("moduli: skipped (no packing with a fitted K or mu)")
+        return
+    _save(fig, outdir, "moduli", written)
+
+
+def plot_analysis(doc, outdir):
+    """Draw every figure of an sc_analyze document into outdir; return (recorder, files written)."""
+    Path(outdir).mkdir(parents=True, exist_ok=True)
+    rec = Recorder()
+    written = []
+    colors = alpha_colors(round(float(p["alpha"]), 6) for p in doc.get("packings", []))
+    for fn in (fig_phi_alpha, fig_end_fraction, fig_pressure, fig_f_dz, fig_overlap, fig_moduli):
+        fn(doc, rec, colors, outdir, written)
+    out = {"source": doc.get("_source"), "figures": rec.data, "notes": rec.notes,
+           "files": [Path(w).name for w in written]}
+    with open(Path(outdir) / "plotted.json", "w") as f:
+        json.dump(out, f, indent=1)
+    return rec, written
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("analysis", help="the JSON sc_analyze wrote")
+    ap.add_argument("--plot", required=True, metavar="DIR", help="folder for the PNG, PDF and plotted.json files")
+    ap.add_argument("--quiet", action="store_true", help="no list of files written")
+    args = ap.parse_args(argv)
+    try:
+        with open(args.analysis) as f:
+            doc = json.load(f)
+    except (OSError, ValueError) as e:
+        print(f"plot_analysis: cannot read {args.analysis}: {e}", file=sys.stderr)
+        return 2
+    if doc.get("format") != "scpack-analysis":
+        print(f"plot_analysis: {args.analysis}: not an sc_analyze file (format {doc.get('format')!r})", file=sys.stderr)
+        return 2
+    doc["_source"] = str(args.analysis)
+    rec, written = plot_analysis(doc, args.plot)
+    for n in rec.notes:
+        print(f"plot_analysis: note: {n}", file=sys.stderr)
+    if not args.quiet:
+        for w in written:
+            print(f"written: {w}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
