@@ -231,6 +231,9 @@ std::optional<ResponseSeries> read_series(Reader const& r, std::string const& ki
     s.stress_side = r.data<double>(g + (bulk ? "/p_s" : "/sigma_s"), {n});
     s.branch = r.data<int>(g + "/branch", {n});
     s.broken = r.data<long long>(g + "/broken", {n});
+    // N_c sets how many broken contacts a step may have and stay elastic; without it
+    // (0 = unknown) any broken contact ends the branch, as the fit then assumes
+    s.contacts = r.has(g + "/N_c") ? r.data<long long>(g + "/N_c", {n}) : std::vector<long long>(std::size_t(n), 0);
     if (r.has(g + "/status"))
         for (int st : r.data<int>(g + "/status", {n}))
             s.unconverged_steps += st != 0;

@@ -24,6 +24,7 @@ struct ResponseSeries
     std::vector<double> strain, stress, stress_side; // p, p_s (bulk) or sigma, sigma_s (shear)
     std::vector<int> branch;                         // +1 / -1, 0 the start
     std::vector<long long> broken;                   // contacts broken since the step before
+    std::vector<long long> contacts;                 // N_c after each step
     int unconverged_steps = 0;                       // steps whose status is not 0 (converged)
     std::optional<double> stored_modulus, stored_modulus_err, stored_side, stored_side_err;
 };

@@ -87,7 +87,8 @@ std::optional<ModulusResult> refit(std::optional<ResponseSeries> const& series)
         return std::nullopt;
     std::vector<scpack::analysis::StrainPoint> pts;
     for (std::size_t k = 0; k < series->strain.size(); ++k)
-        pts.push_back({series->strain[k], series->stress[k], series->stress_side[k], series->branch[k], series->broken[k]});
+        pts.push_back({series->strain[k], series->stress[k], series->stress_side[k], series->branch[k], series->broken[k],
+                       series->contacts[k]});
     ModulusResult m;
     try
     {

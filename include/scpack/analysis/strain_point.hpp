@@ -12,6 +12,7 @@ struct StrainPoint
     double stress_side = 0; // its side-contact part
     int branch = 0;         // +1 / -1: the strain direction of the step; 0: the start
     long long broken = 0;   // contacts broken since the step before
+    long long contacts = 0; // contacts after the step (0: unknown, any broken contact counts)
 };
 
 } // namespace scpack::analysis

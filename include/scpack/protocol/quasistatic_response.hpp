@@ -92,7 +92,8 @@ inline std::vector<analysis::StrainPoint> strain_points(ResponseSeries const& s)
 {
     std::vector<analysis::StrainPoint> pts;
     for (std::size_t k = 0; k < s.steps.size(); ++k)
-        pts.push_back({s.steps[k].strain, s.stress(k), s.stress_side(k), s.branch[k], s.steps[k].broken});
+        pts.push_back({s.steps[k].strain, s.stress(k), s.stress_side(k), s.branch[k], s.steps[k].broken,
+                       s.steps[k].contacts});
     return pts;
 }
 
