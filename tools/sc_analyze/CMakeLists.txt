@@ -1,12 +1,6 @@
 # sc_analyze: packing files in (sc_jam's HDF5 layout), one JSON analysis out (README.md here).
 # Needs HDF5 (C), nlohmann_json, CLI11 and Eigen (the fits), found as tools/sc_jam does.
-enable_language(C) # FindHDF5 probes with a C compile
-find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 QUIET CONFIG)
-if(NOT CLI11_FOUND)
-  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
-endif()
+include(${PROJECT_SOURCE_DIR}/cmake/scpack_tool_deps.cmake)
 include(${PROJECT_SOURCE_DIR}/cmake/scpack_eigen.cmake)
 
 # Everything but main(), one job per file: read and check a file, recompute one packing, fit

@@ -1,10 +1,4 @@
-enable_language(C) # FindHDF5 probes with a C compile
-find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 QUIET CONFIG)
-if(NOT CLI11_FOUND)
-  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
-endif()
+include(${PROJECT_SOURCE_DIR}/cmake/scpack_tool_deps.cmake)
 
 # git revision at configure time (provenance in every packing)
 set(SCJAM_GIT_REVISION "unknown")
