@@ -5,6 +5,7 @@ rather than against a tighter run of the same rule.
 
     python3 benchmarks/accuracy.py run   --bench build-gpu/benchmarks/bench_fire_cuda --out acc.jsonl
                                          [--alphas 4,10,20,40] [--seeds 1,2,3,4,5] [--budget S] [--skip done.jsonl]
+                                         [--scene ALPHA:N:PHI ...] [--variants "linear 0.1,exact"]
     python3 benchmarks/accuracy.py table --in acc.jsonl --md benchmarks/accuracy_table.md [--png acc.png]
 
 `run`: bench_fire converge once per (scene, variant, seed), one JSON line each; bench_fire
@@ -47,6 +48,12 @@ QUANTITIES = ["z", "f", "p", "mean_sq_overlap"]
 def run(a):
     t0 = time.time()
     seeds = [int(x) for x in a.seeds.split(",")]
+    # --scene replaces the study scenes (a small ensemble on a CPU); --variants picks some
+    scenes = [tuple(float(v) if i != 1 else int(v) for i, v in enumerate(sc.split(":"))) for sc in a.scene] or SCENES
+    for name in a.variants:
+        if name not in VARIANTS:
+            sys.exit(f"accuracy.py: --variants: unknown variant {name!r} (known: {', '.join(VARIANTS)})")
+    variants = {k: v for k, v in VARIANTS.items() if not a.variants or k in a.variants}
     alphas = {float(x) for x in a.alphas.split(",")} if a.alphas else None
     done = set()
     for path in a.skip:
@@ -55,8 +62,8 @@ def run(a):
                 r = json.loads(line)
                 done.add((r["variant"], r["alpha"], r["seed"]))
     with open(a.out, "a") as out:
-        for name, opts in VARIANTS.items():  # variant-major: a budget cut loses whole variants
-            for alpha, n, phi in SCENES:
+        for name, opts in variants.items():  # variant-major: a budget cut loses whole variants
+            for alpha, n, phi in scenes:
                 if alphas and alpha not in alphas:
                     continue
                 for seed in seeds:
@@ -170,6 +177,8 @@ def main():
     r.add_argument("--max-steps", type=int, default=2000000)
     r.add_argument("--budget", type=float, default=0)
     r.add_argument("--skip", action="append", default=[])
+    r.add_argument("--scene", action="append", default=[], help="ALPHA:N:PHI, repeatable; replaces the study scenes")
+    r.add_argument("--variants", type=lambda s: [v.strip() for v in s.split(",") if v.strip()], default=[])
     t = sub.add_parser("table")
     t.add_argument("--in", dest="inp", required=True)
     t.add_argument("--md", required=True)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One device call: configure and build everything with CUDA (sm_90), run the whole test suite
 # (CPU backends and the CUDA one), then the requested benchmark suite. Output under $OUT.
-#   bash benchmarks/gpu_session.sh [tests] [sanitize] [profile] [profile-warm] [moduli] [paper] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
+#   bash benchmarks/gpu_session.sh [tests] [sanitize] [profile] [profile-warm] [moduli] [moduli-probe] [paper] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
 #   suites: see benchmarks/run_all.py. REBUILD=0 skips even the incremental build of an existing build-gpu; DEADLINE=S
 #   gives a study without a budget the time left of S seconds from the start; SKIP="a.jsonl ..."
 #   continues a study, skipping the runs those files hold. moduli: MODULI_PHI, MODULI_RULES,
@@ -77,6 +77,20 @@ for s in "$@"; do
         -o "$OUT/moduli_from_omp16.h5" --json > "$OUT/moduli_from_omp16.jsonl"; echo "omp16 --from rc=$?"; cut -c1-900 "$OUT/moduli_from_omp16.jsonl"; }
       [ -f "$f" ] && { timeout 100 build-gpu/tools/sc_jam/sc_jam --from "$f" --protocol bulk,shear --backend cuda \
         -o "$OUT/moduli_from_cuda.h5" --json > "$OUT/moduli_from_cuda.jsonl"; echo "cuda --from rc=$?"; cut -c1-900 "$OUT/moduli_from_cuda.jsonl"; };;
+    moduli-probe) # issue 13: the protocols on CUDA took > 3 min at paper scale where the CPU takes 1
+      # (session 8, H200): the default scene's bulk,shear on cuda and on thrust-omp with a step cap
+      # of 20,000 per strain step, the files kept for their per-step steps, status and residuals;
+      # then the paper scale with the same cap in the time left
+      printf '{"protocol":{"max_steps_per_step":20000}}' > "$OUT/probe.json"
+      for be in cuda thrust-omp; do t=$(date +%s)
+        timeout 150 build-gpu/tools/sc_jam/sc_jam "$OUT/probe.json" --backend $be --threads 16 --protocol bulk,shear \
+          -o "$OUT/probe_$be.h5" --json > "$OUT/probe_$be.jsonl" 2> "$OUT/probe_$be.err"
+        echo "probe $be rc=$? $(( $(date +%s) - t )) s"; cut -c1-700 "$OUT/probe_$be.jsonl"; tail -3 "$OUT/probe_$be.err"
+      done
+      printf '{"scene":{"n":3072,"alpha":10,"phi":0.45,"seed":1},"contact":{"near_parallel_rule":"smooth_theta"},"protocol":{"max_steps_per_step":20000}}' > "$OUT/probe_a10.json"
+      t=$(date +%s); timeout "$(left)" build-gpu/tools/sc_jam/sc_jam "$OUT/probe_a10.json" --backend cuda --protocol bulk,shear \
+        -o "$OUT/probe_a10.h5" --json > "$OUT/probe_a10.jsonl" 2> "$OUT/probe_a10.err"
+      echo "probe a10 cuda rc=$? $(( $(date +%s) - t )) s"; cut -c1-1500 "$OUT/probe_a10.jsonl"; tail -3 "$OUT/probe_a10.err";;
     paper) # issue 14: a slice of campaigns/paper on CUDA through signac-flow. The GPU machine has no
       # signac: carry .whl (git-ignored via .git/info/exclude), made here with `python3 -m pip download
       # --no-deps --only-binary=:all: --python-version 3.12 --implementation cp --platform

@@ -51,22 +51,56 @@ STATEPOINT_KEYS = (
     "backend",
     "protocol",
 )
+# A key only the two_point rule's points have (its parameter, the config's name), so that the
+# ids of the blend campaigns stay as they were
+RULE_KEYS = {"two_point": ("two_point_angle",)}
 
 
 def make_statepoint(*, alpha, phi, seed, N, near_parallel_rule="smooth_theta", theta_thres=0.1,
-                    min_box_over_length=3.0, backend="omp", protocol="bulk,shear"):
-    """One state point, with every key (floats rounded so that ids are reproducible)."""
-    return {
+                    min_box_over_length=3.0, backend="omp", protocol="bulk,shear", two_point_angle=None):
+    """One state point, with every key (floats rounded so that ids are reproducible).
+
+    two_point_angle: the two_point rule's parameter (contact.two_point_angle; sc_jam's default
+    when None), a key of two_point points only; other rules refuse it.
+    """
+    rule = str(near_parallel_rule)
+    extra = {}
+    if rule == "two_point":
+        extra["two_point_angle"] = float(0.1 if two_point_angle is None else two_point_angle)
+    elif two_point_angle is not None:
+        raise ValueError(f"make_statepoint: two_point_angle={two_point_angle!r} is the two_point rule's "
+                         f"parameter, not {rule!r}'s")
+    return extra | {
         "alpha": float(alpha),
         "phi": round(float(phi), 6),
         "seed": int(seed),
         "N": int(N),
-        "near_parallel_rule": str(near_parallel_rule),
+        "near_parallel_rule": rule,
         "theta_thres": float(theta_thres),
         "min_box_over_length": float(min_box_over_length),
         "backend": str(backend),
         "protocol": str(protocol),
     }
+
+
+def add_rule_argument(ap, default):
+    """--rule for an init.py: RULE or RULE:PARAM (PARAM: theta_thres, or two_point_angle for two_point)."""
+    ap.add_argument("--rule", default=default,
+                    help=f"near-parallel rule of every point, RULE[:PARAM] (default {default}; e.g. two_point:0.03)")
+
+
+def rule_keys(text):
+    """make_statepoint's rule keywords from --rule's RULE[:PARAM]."""
+    rule, _, param = text.partition(":")
+    if rule not in ("exact", "linear_theta", "smooth_theta", "lateral_miss", "two_point"):
+        raise SystemExit(f"--rule: unknown near-parallel rule {rule!r} in {text!r}")
+    try:
+        value = float(param) if param else None
+    except ValueError:
+        raise SystemExit(f"--rule: parameter {param!r} of {text!r} is not a number")
+    if value is None:
+        return {"near_parallel_rule": rule}
+    return {"near_parallel_rule": rule, ("two_point_angle" if rule == "two_point" else "theta_thres"): value}
 
 
 def box_over_length(alpha, phi, N, d_small=1.0, d_large=1.4, large_fraction=0.5):
@@ -97,7 +131,8 @@ def sc_jam_config(sp):
             "seed": sp["seed"],
             "min_box_over_length": sp["min_box_over_length"],
         },
-        "contact": {"near_parallel_rule": sp["near_parallel_rule"], "theta_thres": sp["theta_thres"]},
+        "contact": {"near_parallel_rule": sp["near_parallel_rule"], "theta_thres": sp["theta_thres"]}
+        | {k: sp[k] for k in RULE_KEYS.get(sp["near_parallel_rule"], ()) if k in sp},
         "execution": {"backend": sp["backend"]},
         # a campaign's step cap, not a state-point key: a jam that needs more is recorded as
         # not_converged (a failed job) instead of holding a worker for an hour (measured:

@@ -31,7 +31,7 @@ PHI_J = {10.0: 0.40, 15.0: 0.29, 20.0: 0.225, 30.0: 0.155, 40.0: 0.118}
 EPS = [0.02, 0.05, 0.10, 0.20, 0.35]
 SEEDS = [1, 2, 3, 4]
 N_CHOICES = [3072, 4096, 6144]
-RULE = dict(near_parallel_rule="smooth_theta", theta_thres=0.1)
+RULE = "smooth_theta:0.1"
 
 
 def choose_n(alpha, phis):
@@ -44,7 +44,7 @@ def choose_n(alpha, phis):
     return n, math.floor(ratio * 20) / 20
 
 
-def statepoints(alphas=ALPHAS, seeds=SEEDS):
+def statepoints(alphas=ALPHAS, seeds=SEEDS, rule=scpack_flow.rule_keys(RULE)):
     points = []
     for alpha in alphas:
         phis = [round(PHI_J[alpha] * (1 + e), 4) for e in EPS]
@@ -53,12 +53,13 @@ def statepoints(alphas=ALPHAS, seeds=SEEDS):
             for seed in seeds:
                 points.append(scpack_flow.make_statepoint(alpha=alpha, phi=phi, seed=seed, N=n,
                                                           min_box_over_length=min_box, backend="cuda",
-                                                          protocol="bulk,shear", **RULE))
+                                                          protocol="bulk,shear", **rule))
     return points
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    scpack_flow.add_rule_argument(ap, RULE)
     ap.add_argument("--list", action="store_true", help="print the state points and create nothing")
     ap.add_argument("--alphas", help="comma-separated subset of " + ",".join(f"{a:g}" for a in ALPHAS))
     ap.add_argument("--seeds", help="comma-separated subset of " + ",".join(map(str, SEEDS)))
@@ -68,7 +69,7 @@ def main():
     bad = [a for a in alphas if a not in ALPHAS] + [s for s in seeds if s not in SEEDS]
     if bad:
         ap.error(f"not in the campaign: {bad} (alphas {ALPHAS}, seeds {SEEDS})")
-    points = statepoints(alphas, seeds)
+    points = statepoints(alphas, seeds, scpack_flow.rule_keys(args.rule))
     if args.list:
         for sp in points:
             r = scpack_flow.box_over_length(sp["alpha"], sp["phi"], sp["N"])

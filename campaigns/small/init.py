@@ -28,7 +28,7 @@ sys.path.insert(0, str(HERE.parent))
 
 import scpack_flow  # noqa: E402
 
-RULE = dict(near_parallel_rule="smooth_theta", theta_thres=0.1)  # docs/moduli.md: smooth_theta
+RULE = "smooth_theta:0.1"  # docs/moduli.md: smooth_theta
 
 # alpha: (N, min_box_over_length, phi values). phi_J (N = 1000, smooth_theta, measured): see
 # campaigns/README.md; the phi are chosen above it, from moderately close to far above.
@@ -46,7 +46,7 @@ TINY = {
 TINY_SEEDS = [1]
 
 
-def statepoints(tiny):
+def statepoints(tiny, rule=scpack_flow.rule_keys(RULE)):
     table, seeds = (TINY, TINY_SEEDS) if tiny else (SMALL, SMALL_SEEDS)
     points = []
     for alpha, (N, min_box, phis) in table.items():
@@ -57,7 +57,7 @@ def statepoints(tiny):
             for seed in seeds:
                 points.append(scpack_flow.make_statepoint(alpha=alpha, phi=phi, seed=seed, N=N,
                                                           min_box_over_length=min_box, backend="omp",
-                                                          protocol="bulk,shear", **RULE))
+                                                          protocol="bulk,shear", **rule))
     return points
 
 
@@ -65,9 +65,10 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--tiny", action="store_true", default=os.environ.get("SCPACK_TINY", "") not in ("", "0"),
                     help="the CI-sized campaign (also SCPACK_TINY=1)")
+    scpack_flow.add_rule_argument(ap, RULE)
     ap.add_argument("--list", action="store_true", help="print the state points and create nothing")
     args = ap.parse_args()
-    points = statepoints(args.tiny)
+    points = statepoints(args.tiny, scpack_flow.rule_keys(args.rule))
     if args.list:
         for sp in points:
             print(sp)
