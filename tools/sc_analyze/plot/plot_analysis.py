@@ -106,6 +106,30 @@ def _save(fig, outdir, name, written):
     plt.close(fig)
 
 
+def _select(pk, x_of, y_of, log_x=False, log_y=False):
+    """(x, y, paths) of the packings whose x_of and y_of are finite numbers (> 0 on a log axis);
+    a packing that lacks a field (or divides by zero) is left out."""
+    xs, ys, paths = [], [], []
+    for p in pk:
+        try:
+            x, y = x_of(p), y_of(p)
+        except (KeyError, TypeError, ZeroDivisionError):
+            continue
+        if _finite(x, y) and (not log_x or x > 0) and (not log_y or y > 0):
+            xs.append(x), ys.append(y), paths.append(p["path"])
+    return xs, ys, paths
+
+
+def _plot_packings(ax, rec, figure, series, sel, color, label=None, **style):
+    """Draw one alpha's packings (a _select result) and record them; True when there were any."""
+    x, y, paths = sel
+    if not x:
+        return False
+    ax.plot(x, y, style.pop("fmt", "o"), color=color, label=label, **style)
+    rec.add(figure, series, x, y, paths=paths)
+    return True
+
+
 def _errorbar(ax, x, y, yerr, color, label, marker="o", xerr=None):
     yerr_arr = None if yerr is None else np.array([0.0 if not math.isfinite(v) else v for v in yerr])
     xerr_arr = None if xerr is None else np.array([0.0 if not math.isfinite(v) else v for v in xerr])
@@ -147,13 +171,8 @@ def fig_end_fraction(doc, rec, colors, outdir, written):
     fig, ax = plt.subplots(figsize=(6, 4.5))
     drew = False
     for a, pk in groups.items():
-        sel = [p for p in pk if _finite(p.get("z"), p.get("z_e")) and p["z"] > 0]
-        if sel:
-            x = [a] * len(sel)
-            y = [p["z_e"] / p["z"] for p in sel]
-            ax.plot(x, y, ".", color=colors[a], alpha=0.5, ms=6)
-            rec.add("end_fraction", f"packings alpha={a:g}", x, y, paths=[p["path"] for p in sel])
-            drew = True
+        sel = _select(pk, lambda p: a, lambda p: p["z_e"] / p["z"])
+        drew |= _plot_packings(ax, rec, "end_fraction", f"packings alpha={a:g}", sel, colors[a], fmt=".", alpha=0.5, ms=6)
     means = [(g["alpha"], g["end_fraction"]) for g in doc.get("by_alpha", [])
              if g.get("end_fraction") and _finite(g["end_fraction"].get("mean"))]
     for a, ef in means:
@@ -186,18 +205,12 @@ def fig_pressure(doc, rec, colors, outdir, written):
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.5))
     drew = False
     for a, pk in groups.items():
-        sel = [p for p in pk if _finite(p.get("z"), p.get("p")) and p["p"] > 0]
-        if sel:
-            ax1.plot([p["z"] for p in sel], [p["p"] for p in sel], "o", color=colors[a], label=f"α = {a:g}")
-            rec.add("pressure", f"p_vs_z alpha={a:g}", [p["z"] for p in sel], [p["p"] for p in sel],
-                    paths=[p["path"] for p in sel])
-            drew = True
-        sel = [p for p in pk if _finite(p.get("dz"), p.get("p")) and p["p"] > 0 and p["dz"] > 0]
-        if sel:
-            x = [p["dz"] for p in sel]
-            y = [p["p"] for p in sel]
-            ax2.plot(x, y, "o", color=colors[a], label=f"α = {a:g}")
-            rec.add("pressure", f"p_vs_dz alpha={a:g}", x, y, paths=[p["path"] for p in sel])
+        label = f"α = {a:g}"
+        sel = _select(pk, lambda p: p["z"], lambda p: p["p"], log_y=True)
+        drew |= _plot_packings(ax1, rec, "pressure", f"p_vs_z alpha={a:g}", sel, colors[a], label)
+        sel = _select(pk, lambda p: p["dz"], lambda p: p["p"], log_x=True, log_y=True)
+        if _plot_packings(ax2, rec, "pressure", f"p_vs_dz alpha={a:g}", sel, colors[a], label):
+            x = sel[0]
             fit = fits.get(a, {})
             if _finite(fit.get("t"), fit.get("prefactor")):
                 g = np.geomspace(min(x) / 1.2, max(x) * 1.2, 50)
@@ -229,13 +242,10 @@ def fig_f_dz(doc, rec, colors, outdir, written):
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.5))
     drew = False
     for a, pk in groups.items():
-        sel = [p for p in pk if _finite(p.get("dz"), p.get("f"))]
-        if not sel:
+        sel = _select(pk, lambda p: p["dz"], lambda p: p["f"])
+        if not _plot_packings(ax1, rec, "f_dz", f"f_vs_dz alpha={a:g}", sel, colors[a], f"α = {a:g}"):
             continue
-        x = [p["dz"] for p in sel]
-        y = [p["f"] for p in sel]
-        ax1.plot(x, y, "o", color=colors[a], label=f"α = {a:g}")
-        rec.add("f_dz", f"f_vs_dz alpha={a:g}", x, y, paths=[p["path"] for p in sel])
+        x = sel[0]
         drew = True
         fit = fits.get(a, {})
         if _finite(fit.get("f0"), fit.get("slope")):
@@ -283,13 +293,8 @@ def fig_overlap(doc, rec, colors, outdir, written):
     fig, ax = plt.subplots(figsize=(6, 4.5))
     drew = False
     for a, pk in groups.items():
-        sel = [p for p in pk if _finite(p.get("dz"), p.get("mean_sq_overlap")) and p["dz"] > 0 and p["mean_sq_overlap"] > 0]
-        if sel:
-            x = [p["dz"] for p in sel]
-            y = [p["mean_sq_overlap"] for p in sel]
-            ax.plot(x, y, "o", color=colors[a], label=f"α = {a:g}")
-            rec.add("overlap", f"alpha={a:g}", x, y, paths=[p["path"] for p in sel])
-            drew = True
+        sel = _select(pk, lambda p: p["dz"], lambda p: p["mean_sq_overlap"], log_x=True, log_y=True)
+        drew |= _plot_packings(ax, rec, "overlap", f"alpha={a:g}", sel, colors[a], f"α = {a:g}")
     if not drew:
         plt.close(fig)
         rec.note("overlap: skipped (no packing with dz > 0 and <delta^2> > 0)")
