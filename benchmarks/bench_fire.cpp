@@ -83,9 +83,9 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
                                      : rule == "miss"      ? NearParallelRule::lateral_miss
                                      : rule == "two_point" ? NearParallelRule::two_point
                                                            : NearParallelRule::linear_theta;
-    prm.contact.near_parallel.threshold = Real(o.num("theta", double(prm.contact.near_parallel.threshold)));
+    prm.contact.near_parallel.theta_thres = Real(o.num("theta", double(prm.contact.near_parallel.theta_thres)));
     // two_point's parameter is its own (contact.two_point_angle); theta= sets it for that rule
-    prm.contact.near_parallel.two_point_angle = prm.contact.near_parallel.threshold;
+    prm.contact.near_parallel.two_point_angle = prm.contact.near_parallel.theta_thres;
     prm.dt = Real(o.num("dt", double(prm.dt)));
     prm.policy.dt_max = Real(o.num("dtmax", double(prm.policy.dt_max)));
     prm.energy_rel_tol = Real(o.num("etol", double(prm.energy_rel_tol)));
@@ -144,7 +144,7 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
                     "\"f\":%.6f,\"dz\":%.6f,\"p\":%.10e,\"p_s\":%.10e,\"rattlers\":%lld,\"rebuilds\":%lld,"
                     "\"resets\":%lld,",
                     Backend::name().c_str(), be.device().c_str(), be.threads(), prec, Policy::name, rule.c_str(),
-                    double(prm.contact.near_parallel.threshold), double(prm.dt), double(prm.policy.dt_max),
+                    double(prm.contact.near_parallel.theta_thres), double(prm.dt), double(prm.policy.dt_max),
                     double(prm.energy_rel_tol), double(prm.residual_tol), double(m.params().skin), spec.n, spec.alpha,
                     spec.phi, (unsigned long long)spec.seed, minimize::to_string(r.status), r.steps,
                     r.wall_seconds, total, r.steps_per_second, o_model.energy_per_particle,

@@ -5,7 +5,18 @@
 # seed 3) on the omp and thrust-omp backends at 1 thread with both binaries, and compares
 # /particles, /contacts, /observables and /run/steps with h5diff (exact). Prints one line per
 # case and the wall seconds of each run; exit 1 if any differs.
+# Compared: every dataset's values, shape and type, and that each object is in both files;
+# not the attributes (newer files have a `units` attribute on each dataset, which h5diff
+# counts as a difference without saying so).
 set -uo pipefail
+# same_data A B PATH: the datasets under PATH equal in A and B
+same_data() {
+  local out
+  out=$(h5diff -v "$1" "$2" "$3" "$3" 2>&1)
+  # an object listed in one file only ("    x           /name"), a value that differs, or
+  # objects h5diff cannot compare
+  ! grep -q -E '^ +x +/|^ {11,}x +/|[1-9][0-9]* differences? found|[Nn]ot comparable|could not be found' <<< "$out"
+}
 old=$1 new=$2 work=${3:-$(mktemp -d)}
 mkdir -p "$work" && cd "$work"
 echo '{"scene":{"n":1100,"alpha":10,"phi":0.47,"seed":3,"min_box_over_length":2.2}}' > a10.json
@@ -21,7 +32,7 @@ for be in omp thrust-omp; do
     done
     same=yes
     for g in /particles /contacts /observables /run/steps; do
-      h5diff -q old_${sc}_$be.h5 new_${sc}_$be.h5 $g $g >/dev/null 2>&1 || { same="no ($g differs)"; fail=1; }
+      same_data old_${sc}_$be.h5 new_${sc}_$be.h5 $g || { same="no ($g differs)"; fail=1; }
     done
     echo "$sc $be: identical: $same   wall s old $t_old, new $t_new"
   done

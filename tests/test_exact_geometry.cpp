@@ -131,7 +131,7 @@ TEST_CASE("exact-geometry diagnostics equal a brute-force pair sum", "[observabl
         INFO("rule " << int(cs.rule) << ", strain " << cs.strain);
         minimize::MinimizeParams<double> prm;
         prm.contact.near_parallel.rule = cs.rule;
-        prm.contact.near_parallel.threshold = 0.3;      // the blends: many pairs inside the rule's range
+        prm.contact.near_parallel.theta_thres = 0.3;      // the blends: many pairs inside the rule's range
         prm.contact.near_parallel.two_point_angle = 0.3; // the same for two_point
         prm.contact.k_n = 1.5;
         prm.max_steps = 1500; // towards a minimum of the model, not necessarily converged

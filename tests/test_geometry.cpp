@@ -270,7 +270,7 @@ TEST_CASE("near-parallel blend: force and torque continuous through theta = 0", 
     {
         NearParallelParams<double> np;
         np.rule = r.rule;
-        np.threshold = r.thr;
+        np.theta_thres = r.thr;
         Jumps const coarse = max_jumps(np, 201), fine = max_jumps(np, 2001);
         INFO("rule " << int(r.rule) << ": torque jump " << coarse.torque << " (201) " << fine.torque << " (2001)");
         // Lipschitz: the force changes by at most (a modest constant) x the step, and the

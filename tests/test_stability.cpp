@@ -52,7 +52,7 @@ TEST_CASE("near-parallel contacts: the exact distance stalls, the paper's blend 
     CHECK(re.resets > 1000);
 
     prm.contact.near_parallel.rule = geometry::NearParallelRule::linear_theta;
-    prm.contact.near_parallel.threshold = 0.1;
+    prm.contact.near_parallel.theta_thres = 0.1;
     minimize::Minimizer<TestBackend> blend(make_test_backend(), p, prm);
     auto const rb = blend.minimize();
     INFO("blend: " << rb.message << " after " << rb.steps << " steps");

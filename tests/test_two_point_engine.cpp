@@ -233,7 +233,7 @@ TEST_CASE("two_point: plain dynamics conserves E + E_kin through near-parallel c
                          NearParallelRule rule = NearParallelRule::two_point) {
         auto prm = two_point_params<Policy>();
         prm.contact.near_parallel.rule = rule;
-        prm.contact.near_parallel.threshold = kAngle; // the blend of the control below
+        prm.contact.near_parallel.theta_thres = kAngle; // the blend of the control below
         prm.dt = dt;
         prm.check_interval = 100000;
         minimize::Minimizer<TestBackend, double, Policy> m(make_test_backend(), p, prm);

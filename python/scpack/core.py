@@ -96,13 +96,13 @@ def _int(value, name: str, default: int, least: int = 0) -> int:
     return value
 
 
-def _record(pair, name: str) -> Record:
-    """The module's (items, attrs) pairs as nested Records, as packing.read_group makes them."""
-    items, attrs = pair
+def _record(group, name: str) -> Record:
+    """The module's (items, attrs, units) triples as nested Records, as packing.read_group makes them."""
+    items, attrs, units = group
     out = {}
     for key, value in items.items():
         out[key] = _record(value, key) if isinstance(value, tuple) else value
-    return Record(out, attrs, name)
+    return Record(out, attrs, name, units)
 
 
 def _packing(jam) -> Packing:
@@ -160,7 +160,7 @@ def respond(packing, protocols=("bulk", "shear"), config=None, threads: int | No
     if not isinstance(base, Packing):
         raise ScpackError(f"{path}: an sc_analyze analysis, not a packing")
     r = core.respond_file(path, overrides=overrides, threads=t, protocols=prot)
-    root = Record(base.root, base.root.attrs, "/")
+    root = Record(base.root, base.root.attrs, "/", base.root.units)
     root["response"] = _record(r.record(), "response")
     out = Packing(path, root)
     out._source = r

@@ -28,11 +28,16 @@ FORMAT_VERSION = 1
 
 def read_group(group: h5py.Group, name: str = "") -> Record:
     """Every dataset and sub-group of `group`, strings as str, scalars as Python numbers."""
-    items = {}
+    items, units = {}, {}
     for key, obj in group.items():
-        items[key] = read_group(obj, key) if isinstance(obj, h5py.Group) else read_dataset(obj)
+        if isinstance(obj, h5py.Group):
+            items[key] = read_group(obj, key)
+            continue
+        items[key] = read_dataset(obj)
+        if "units" in obj.attrs:
+            units[key] = plain(obj.attrs["units"])
     attrs = {k: plain(v) for k, v in group.attrs.items()}
-    return Record(items, attrs, name or group.name)
+    return Record(items, attrs, name or group.name, units)
 
 
 def read_dataset(ds: h5py.Dataset):
@@ -79,6 +84,24 @@ class Packing:
         where = repr(self.path) if self.path is not None else "(in memory)"
         return (f"<scpack.Packing {where}: N {self.n}, alpha {self.alpha_value:g}, "
                 f"status {self.status}, z {self.observables.get('z', float('nan')):.4g}>")
+
+    @property
+    def units(self) -> dict:
+        """The unit of every dataset that has one, by its path in the file: ``units["observables/p"]``
+        is ``"k_n / d"`` (docs/units.md: lengths in d, energies in k_n d^2, time in sqrt(m / k_n);
+        ``"dimensionless"`` for pure numbers and counts). Empty for a file written before sc_jam
+        wrote the ``units`` attributes (the units are the same)."""
+        out = {}
+
+        def walk(rec, prefix):
+            for key, unit in rec.units.items():
+                out[prefix + key] = unit
+            for key, value in rec.items():
+                if isinstance(value, Record):
+                    walk(value, prefix + key + "/")
+
+        walk(self.root, "")
+        return out
 
     # --- rods -------------------------------------------------------------------------------
     @property

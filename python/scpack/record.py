@@ -11,12 +11,15 @@ import numpy as np
 
 
 class Record(dict):
-    """Datasets (or sub-groups) as items and attributes; the group's HDF5 attributes in ``attrs``."""
+    """Datasets (or sub-groups) as items and attributes; the group's HDF5 attributes in ``attrs``;
+    each dataset's ``units`` attribute in ``units`` (``p.observables.units["p"] == "k_n / d"``;
+    the texts are docs/units.md's; empty for a file written before sc_jam wrote them)."""
 
-    def __init__(self, items=(), attrs=None, name: str = ""):
+    def __init__(self, items=(), attrs=None, name: str = "", units=None):
         super().__init__(items)
         self.attrs = dict(attrs or {})
         self.name = name
+        self.units = dict(units or {})
 
     def __getattr__(self, key):
         try:

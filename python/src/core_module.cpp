@@ -239,7 +239,7 @@ PYBIND11_MODULE(_core, m)
              [](Jam const& j) {
                  return scpack_py::packing_record(j.outcome, j.pc.settings, j.pc.given, j.pc.resolved, j.provenance,
                                                   j.response ? &*j.response : nullptr)
-                     .pair();
+                     .triple();
              })
         .def(
             "save",
@@ -259,10 +259,7 @@ PYBIND11_MODULE(_core, m)
     py::class_<FileResponse>(m, "FileResponse")
         .def("record",
              [](FileResponse const& r) {
-                 auto g = scpack_py::response_group(r.response, r.pc.settings.protocol);
-                 g.attrs["from"] = r.from;
-                 g.attrs["command_line"] = kCommandLine;
-                 return g.pair();
+                 return scpack_py::response_record(r.response, r.pc.settings.protocol, {r.from, kCommandLine});
              })
         .def(
             "save",

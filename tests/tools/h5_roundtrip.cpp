@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "config.hpp"
@@ -92,8 +93,24 @@ int main(int argc, char** argv)
         expect(!h5::read_attr_string(f, "/provenance", a).empty(), std::string("provenance ") + a);
     expect(h5::read_attr<int>(f, "/provenance", "threads") >= 1, "provenance threads");
     expect(h5::read_attr_string(f, "/model", "near_parallel_rule") == "linear_theta", "model rule");
-    expect(h5::read_attr<double>(f, "/model", "near_parallel_threshold") == s.params.contact.near_parallel.threshold,
-           "model threshold");
+    // each rule's parameter under its config name (contact.theta_thres, contact.two_point_angle)
+    expect(h5::read_attr<double>(f, "/model", "theta_thres") == s.params.contact.near_parallel.theta_thres,
+           "model theta_thres");
+    expect(h5::read_attr<double>(f, "/model", "two_point_angle") == s.params.contact.near_parallel.two_point_angle,
+           "model two_point_angle");
+    for (auto a : {"near_parallel_threshold", "near_parallel_parameter"})
+        expect(H5Aexists_by_name(f, "/model", a, H5P_DEFAULT) == 0, std::string("/model has no ") + a);
+    // units (docs/units.md): a dataset of each kind, with the unit its physics gives it
+    std::pair<char const*, char const*> const units[] = {
+        {"/particles/position", "d"},          {"/particles/quaternion", "dimensionless"},
+        {"/box/volume", "d^3"},                {"/contacts/force", "k_n d"},
+        {"/contacts/i", "dimensionless"},      {"/observables/p", "k_n / d"},
+        {"/observables/P", "k_n / d"},         {"/observables/E", "k_n d^2"},
+        {"/observables/mean_sq_overlap", "d^2"}, {"/observables/z", "dimensionless"},
+        {"/run/dt", "sqrt(m / k_n)"},          {"/run/max_torque", "k_n d^2"},
+        {"/run/wall_seconds", "s (wall clock)"}, {"/exact_geometry/p_exact", "k_n / d"}};
+    for (auto const& [ds, unit] : units)
+        expect(h5::read_attr_string(f, ds, "units") == unit, std::string(ds) + "@units is " + unit);
     std::string const status = h5::read_attr_string(f, "/run", "status");
     expect(status == "converged", "run status converged (got " + status + ")");
     if (failures)

@@ -34,4 +34,10 @@ printf '{"scene":{"n":128,"alpha":2,"large_fraction":0.5,"d_large":1.2,"phi":0.7
 printf '{"scene":{"n":128,"alpha":2,"large_fraction":0.5,"d_large":1.2,"phi":0.75,"seed":8}}' > cfg_seed8.json
 "$sc_jam" cfg_seed8.json --output seed8.h5 --quiet --threads 1
 
-"$py" "$here/python_bindings_check.py" "$work"
+# a checkpoint (its units are checked too)
+printf '{"scene":{"n":128,"alpha":2,"large_fraction":0.5,"d_large":1.2,"phi":0.75,"seed":7},
+  "checkpoint":{"every_steps":500,"keep":true,"path":"ckpt.h5"}}' > cfg_ckpt.json
+"$sc_jam" cfg_ckpt.json --output ckpt_run.h5 --quiet --threads 1
+test -f ckpt.h5
+
+"$py" "$here/python_bindings_check.py" "$work" "$repo/docs/units.md"

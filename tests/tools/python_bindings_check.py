@@ -18,6 +18,7 @@ import h5py
 import numpy as np
 
 work = sys.argv[1]
+units_doc = os.path.abspath(sys.argv[2])  # docs/units.md
 os.chdir(work)
 
 import scpack  # noqa: E402
@@ -104,6 +105,8 @@ def _record_tree(rec, prefix):
             attrs.update(a)
         else:
             data[name] = v
+            if k in rec.units:  # a dataset's units attribute
+                attrs[(name, "units")] = rec.units[k]
     return data, attrs
 
 
@@ -155,6 +158,19 @@ jam_file = file_tree("jam.h5")
 resp_file = file_tree("jam_response.h5")
 from_file = file_tree("from.h5")
 
+# --- units: every numeric dataset of sc_jam's files has one, and it is docs/units.md's ----------
+with open(units_doc, encoding="utf-8") as f:
+    documented = {line.split("|")[1].strip().strip("`") for line in f
+                  if line.startswith("| `") and line.count("|") >= 4}
+for fname, (data, attrs), least in (("jam_response.h5", resp_file, 150), ("from.h5", from_file, 150),
+                                    ("ckpt.h5", file_tree("ckpt.h5"), 20)):
+    numeric = [n for n, v in data.items() if not isinstance(v, str)]
+    missing = [n for n in numeric if (n, "units") not in attrs]
+    unknown = sorted({str(attrs[(n, "units")]) for n in numeric if (n, "units") in attrs} - documented)
+    ok(not missing and not unknown and len(numeric) >= least,
+       f"{fname}: all {len(numeric)} numeric datasets have units, each a unit of docs/units.md"
+       + (f" (without: {missing[:5]}; not in docs/units.md: {unknown})" if missing or unknown else ""))
+
 # --- the comparison can fail: another seed's packing differs in the physics ------------------
 p = scpack.jam("cfg.json", threads=1)
 d = differences(file_tree("seed8.h5"), record_tree(p.root), saved=False)
@@ -168,6 +184,8 @@ equal(jam_file, file_tree(save(p, "jam.h5")), "jam(...).save() == sc_jam's file"
 with open("cfg.json") as f:
     p_dict = scpack.jam(json.load(f), threads=1)
 equal(jam_file, record_tree(p_dict.root), "jam(dict) == sc_jam cfg.json", least=60)
+ok(p.units["observables/p"] == "k_n / d" and p.units["particles/position"] == "d" and p.units == scpack.load("jam.h5").units,
+   f"Packing.units: {len(p.units)} datasets, the loaded file's the same")
 ok(p.observables.N == 128 and p.run.steps > 0 and p.position.shape == (128, 3) and p.contacts.i.dtype == np.int32,
    f"the Packing's numbers: N {p.observables.N}, {p.run.steps} steps, z {p.observables.z:.4g}")
 

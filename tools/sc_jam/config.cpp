@@ -183,7 +183,7 @@ std::vector<Key> const& keys()
         PREAL("contact", "theta_thres", 0.1,
               "threshold of the near-parallel rule: radians for *_theta rules (in (0, pi/2]), a length for "
               "lateral_miss (> 0); ignored by exact and two_point",
-              contact.near_parallel.threshold),
+              contact.near_parallel.theta_thres),
         PREAL("contact", "two_point_angle", 0.1,
               "two_point only: the angle theta (radians, in (0, pi/2]) below which the energy moves from the exact "
               "overlap towards the overlaps at the two ends of the projected overlap interval",
@@ -409,7 +409,7 @@ void validate_settings(Settings const& s)
     if (!(p.contact.k_n > 0)) fail("contact.k_n", p.contact.k_n, "must be > 0");
     if (!(p.contact.c_n >= 0)) fail("contact.c_n", p.contact.c_n, "must be >= 0");
     auto const rule = p.contact.near_parallel.rule;
-    double const th = p.contact.near_parallel.threshold;
+    double const th = p.contact.near_parallel.theta_thres;
     if (rule == NearParallelRule::linear_theta || rule == NearParallelRule::smooth_theta)
     {
         if (!(th > 0 && th <= pi / 2)) fail("contact.theta_thres", th, "must be in (0, pi/2] radians for this rule");

@@ -208,6 +208,16 @@ inline void attr_string(hid_t loc, std::string const& name, std::string const& s
     char const* p = s.c_str();
     check(H5Awrite(a, t, &p), "write attribute " + name);
 }
+// A string attribute of the object `obj` (a path from loc), e.g. a dataset's `units`.
+inline void attr_string_of(hid_t loc, std::string const& obj, std::string const& name, std::string const& s)
+{
+    Handle t = vlen_string_type();
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+    Handle a(H5Acreate_by_name(loc, obj.c_str(), name.c_str(), t, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+             H5Aclose, "create attribute " + obj + "@" + name);
+    char const* p = s.c_str();
+    check(H5Awrite(a, t, &p), "write attribute " + obj + "@" + name);
+}
 template <class T> void attr(hid_t loc, std::string const& name, T v)
 {
     Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");

@@ -32,7 +32,7 @@ enum class NearParallelRule : int
     exact = 0,        // always the exact minimiser (distance kink at theta = 0)
     linear_theta = 1, // the paper: w = theta / theta_thres
     smooth_theta = 2, // C1 weight: x = theta / theta_thres, w = x^2 (3 - 2x)
-    lateral_miss = 3, // w = ((h_i + h_j)/2) sin(theta) / threshold: a threshold on the miss
+    lateral_miss = 3, // w = ((h_i + h_j)/2) sin(theta) / theta_thres: a threshold on the miss
     two_point = 4,    // conservative: energy blended towards the overlap-interval ends
                       // (contact/two_point_rule.hpp); the contact location here stays exact
 };
@@ -40,7 +40,9 @@ enum class NearParallelRule : int
 template <class Real> struct NearParallelParams
 {
     NearParallelRule rule = NearParallelRule::linear_theta;
-    Real threshold = Real(0.1); // radians for *_theta rules, a length for lateral_miss
+    // the config's contact.theta_thres (one name in the config, the code and the file's /model):
+    // radians for *_theta rules, a length for lateral_miss
+    Real theta_thres = Real(0.1);
     // two_point only: the angle (radians) below which the energy moves from the exact overlap
     // towards the two ends of the projected overlap interval (contact/two_point_rule.hpp)
     Real two_point_angle = Real(0.1);
@@ -119,20 +121,20 @@ SCPACK_HD inline Real exact_weight(Vec3<Real> ui, Real hi, Vec3<Real> uj, Real h
                                    NearParallelParams<Real> const& p)
 {
     // two_point moves no contact location: it blends energies (contact/two_point_rule.hpp)
-    if (p.rule == NearParallelRule::exact || p.rule == NearParallelRule::two_point || !(p.threshold > Real(0)))
+    if (p.rule == NearParallelRule::exact || p.rule == NearParallelRule::two_point || !(p.theta_thres > Real(0)))
         return Real(1);
     Real const sin_theta = norm(cross(ui, uj));
     if (p.rule == NearParallelRule::lateral_miss)
     {
-        Real const x = Real(0.5) * (hi + hj) * sin_theta / p.threshold;
+        Real const x = Real(0.5) * (hi + hj) * sin_theta / p.theta_thres;
         return x < Real(1) ? x : Real(1);
     }
     // theta >= sin(theta): the common case theta >= threshold is decided without trigonometry
-    if (sin_theta >= p.threshold)
+    if (sin_theta >= p.theta_thres)
         return Real(1);
     Real const cos_theta = abs_of(dot(ui, uj));
     Real const theta = std::atan2(sin_theta, cos_theta); // accurate at small angles, unlike acos
-    Real x = theta / p.threshold;
+    Real x = theta / p.theta_thres;
     if (x >= Real(1))
         return Real(1);
     if (p.rule == NearParallelRule::smooth_theta)
