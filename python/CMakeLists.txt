@@ -45,3 +45,16 @@ pybind11_add_module(scpack_python_core MODULE src/core_module.cpp)
 set_target_properties(scpack_python_core PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scpack)
 target_link_libraries(scpack_python_core PRIVATE sc_jam_front scpack::scpack)
+
+# cmake --install: the package, its Python sources and _core, into a site-packages folder of the
+# prefix for the interpreter the module is built for (PREFIX/lib/pythonX.Y/site-packages by
+# default): `PYTHONPATH=PREFIX/lib/pythonX.Y/site-packages python -m scpack ...` then imports it
+# (numpy and h5py from that interpreter's own environment). The sc_jam_consumer test checks it.
+include(GNUInstallDirs)
+set(SCPACK_PYTHON_INSTALL_DIR
+    "${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages"
+    CACHE STRING "Where cmake --install puts the Python package scpack (relative to the prefix)")
+set(SCPACK_PYTHON_INTERPRETER ${Python_EXECUTABLE} CACHE INTERNAL "the interpreter scpack._core is built for")
+install(TARGETS scpack_python_core LIBRARY DESTINATION ${SCPACK_PYTHON_INSTALL_DIR}/scpack)
+install(DIRECTORY scpack/ DESTINATION ${SCPACK_PYTHON_INSTALL_DIR}/scpack
+  FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)

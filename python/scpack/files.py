@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 import os
+import signal
+import time
 
 import h5py
 
@@ -34,11 +36,60 @@ def load(path):
                 data = json.load(f)
         except (json.JSONDecodeError, UnicodeDecodeError) as e:
             raise ScpackError(f"{p}: not valid JSON ({e})") from None
-        return analysis.read_analysis(p, data)
-    raise ScpackError(f"{p}: neither HDF5 nor JSON: not a packing file of sc_jam or the output of sc_analyze")
+        try:
+            return analysis.read_analysis(p, data)
+        except ScpackError as e:
+            raise ScpackError(f"{e}; not an HDF5 file either") from None
+    raise ScpackError(f"{p}: not an HDF5 file (or truncated before its superblock), nor JSON: "
+                      "not a packing file of sc_jam or the output of sc_analyze")
+
+
+def _read_all(p: str):
+    """Read every attribute and dataset of the file, as load and its checks would."""
+    with h5py.File(p, "r") as f:
+        def visit(_name, obj):
+            for key in obj.attrs:
+                obj.attrs[key]
+            if isinstance(obj, h5py.Dataset):
+                obj[()]
+        for key in f.attrs:
+            f.attrs[key]
+        f.visititems(visit)
+
+
+def _probe(p: str):
+    """HDF5 trusts a file's metadata: a damaged one can crash it (a segmentation fault) or make it
+    spin for minutes (docs/hostile_files.md, "the probe"). A forked child reads the whole file
+    first; a crash or a hang there is refused as a damaged file, and the caller is never hurt.
+    Where there is no fork (not POSIX), the file is read without the probe."""
+    if not hasattr(os, "fork"):
+        return
+    limit = 20.0 + os.path.getsize(p) / 20e6  # as sc_jam's probe: 20 s plus a second per 20 MB
+    pid = os.fork()
+    if pid == 0:  # the child: read, then leave at once (no cleanup of the parent's state)
+        code = 0
+        try:
+            _read_all(p)
+        except BaseException:  # noqa: BLE001 an error is the parent's to report, cleanly
+            code = 3
+        os._exit(code)
+    deadline = time.monotonic() + limit
+    while True:
+        done, status = os.waitpid(pid, os.WNOHANG)
+        if done:
+            break
+        if time.monotonic() > deadline:
+            os.kill(pid, signal.SIGKILL)
+            os.waitpid(pid, 0)
+            raise ScpackError(f"{p}: HDF5 did not finish reading it in {limit:.0f} s (a damaged file)")
+        time.sleep(0.005)
+    if os.WIFSIGNALED(status):
+        sig = os.WTERMSIG(status)
+        raise ScpackError(f"{p}: HDF5 crashed reading it ({signal.strsignal(sig) or sig}): a damaged file")
 
 
 def _load_hdf5(p: str):
+    _probe(p)
     try:
         f = h5py.File(p, "r")
     except OSError as e:
@@ -54,5 +105,5 @@ def _load_hdf5(p: str):
             raise ScpackError(f"{p}: format '{fmt}', not {packing.FORMAT}: not a packing file of sc_jam")
         try:
             return packing.read_packing(p, f)
-        except (OSError, KeyError) as e:
-            raise ScpackError(f"{p}: cannot be read ({e})") from None
+        except (OSError, KeyError, ValueError, TypeError) as e:  # h5py on a damaged file that did not crash it
+            raise ScpackError(f"{p}: cannot be read, a damaged file ({type(e).__name__}: {e})") from None

@@ -41,8 +41,13 @@ add_test(NAME sc_jam_kill_resume
 add_test(NAME sc_jam_protocol
   COMMAND bash ${tools_src}/protocol.sh $<TARGET_FILE:sc_jam> ${work}/protocol)
 
+# with scpack._core built: the installed Python package too (python/CMakeLists.txt)
+set(consumer_python "")
+if(TARGET scpack_python_core)
+  set(consumer_python ${SCPACK_PYTHON_INTERPRETER} ${SCPACK_PYTHON_INSTALL_DIR})
+endif()
 add_test(NAME sc_jam_consumer
-  COMMAND bash ${tools_src}/consumer.sh ${PROJECT_BINARY_DIR} ${tools_src}/consumer ${work}/consumer)
+  COMMAND bash ${tools_src}/consumer.sh ${PROJECT_BINARY_DIR} ${tools_src}/consumer ${work}/consumer ${consumer_python})
 
 # fire.policy = fire2 runs FIRE 2.0 (another trajectory than FIRE's), converges, and the file
 # says so; the reader checks the file and that its resolved config is a fixed point

@@ -8,8 +8,9 @@
 //   hostile_files --markdown                               the table of cases (docs/hostile_files.md)
 //
 // cases.tsv, one line per file: ID, READERS, EXPECT, WHAT. READERS holds f (sc_jam --from),
-// r (sc_jam --resume), a (sc_analyze): the readers that must refuse the file with exit 2 and
-// one line naming the file and EXPECT (the dataset or attribute at fault).
+// r (sc_jam --resume), a (sc_analyze), p (Python: scpack.load, through `scpack info`): the
+// readers that must refuse the file with exit 2 and one line naming the file and EXPECT (the
+// dataset or attribute at fault).
 
 #include <cmath>
 #include <cstdio>
@@ -137,14 +138,14 @@ struct Case
     std::string what;
     std::function<void(hid_t)> edit;         // an edit of the open file, or
     std::function<Bytes(Bytes const&)> raw;  // a rewrite of its bytes
-    std::string readers_packing = "fa";      // the readers of the packing variant (f, a)
+    std::string readers_packing = "fap";     // the readers of the packing variant (f, a, p)
 };
 
 std::vector<Case> cases(std::uint64_t seed)
 {
     std::vector<Case> c;
     auto add_edit = [&](std::string id, int bases, std::string expect, std::string what, std::function<void(hid_t)> e,
-                        std::string pr = "fa") {
+                        std::string pr = "fap") {
         c.push_back({std::move(id), bases, std::move(expect), std::move(what), std::move(e), {}, std::move(pr)});
     };
     auto add_raw = [&](std::string id, int bases, std::string expect, std::string what,
@@ -243,13 +244,13 @@ std::vector<Case> cases(std::uint64_t seed)
     add_edit("edge_zero", both, "/box/edge", "box edge 0", [](hid_t f) { put(f, "/box/edge", {0.0}, {}); });
     add_edit("edge_vector", both, "/box/edge", "box edge a vector (2)", [](hid_t f) { put(f, "/box/edge", {5, 5}, {2}); });
     add_edit("strain_inf", both, "/box/shear_strain", "Inf box shear strain",
-             [](hid_t f) { put(f, "/box/shear_strain", {inf}, {}); }, "f");
+             [](hid_t f) { put(f, "/box/shear_strain", {inf}, {}); }, "fp");
     // the stored config (the packing's for --from, the checkpoint's for --resume)
     add_edit("config_missing", both, "/config/resolved", "no /config/resolved", [](hid_t f) { del(f, "/config/resolved"); }, "f");
     add_edit("config_not_json", both, "/config/resolved", "/config/resolved not JSON",
-             [](hid_t f) { put_string(f, "/config/resolved", "{\"scene\": {\"n\": 12"); }, "f");
+             [](hid_t f) { put_string(f, "/config/resolved", "{\"scene\": {\"n\": 12"); }, "fp");
     add_edit("config_int", both, "/config/resolved", "/config/resolved an integer dataset",
-             [](hid_t f) { put_int(f, "/config/resolved", {1}, {}); }, "f");
+             [](hid_t f) { put_int(f, "/config/resolved", {1}, {}); }, "fp");
     add_edit("config_bad_value", both, "/config/resolved", "/config/resolved with run.dt = -1",
              [](hid_t f) {
                  std::string s = h5::read_string(f, "/config/resolved");
@@ -284,31 +285,31 @@ std::vector<Case> cases(std::uint64_t seed)
              [](hid_t f) { put_int(f, "/checkpoint/sessions_before", {-1}, {}); });
 
     // the contacts and the run (sc_analyze only)
-    add_edit("contacts_i_missing", packing, "/contacts/i", "no /contacts/i", [](hid_t f) { del(f, "/contacts/i"); }, "a");
+    add_edit("contacts_i_missing", packing, "/contacts/i", "no /contacts/i", [](hid_t f) { del(f, "/contacts/i"); }, "ap");
     add_edit("contacts_i_range", packing, "/contacts/i", "a contact index N",
              [](hid_t f) {
                  auto i = h5::read<int>(f, "/contacts/i");
                  i.at(2) = int(rows(f, "/particles/position"));
                  put_int(f, "/contacts/i", i, {hsize_t(i.size())});
              },
-             "a");
+             "ap");
     add_edit("contacts_force_n2", packing, "/contacts/force", "/contacts/force of shape (M, 2)",
-             [](hid_t f) { reshape(f, "/contacts/force", {rows(f, "/contacts/force"), 2}); }, "a");
+             [](hid_t f) { reshape(f, "/contacts/force", {rows(f, "/contacts/force"), 2}); }, "ap");
     add_edit("contacts_overlap_nan", packing, "/contacts/overlap", "NaN in /contacts/overlap",
-             [](hid_t f) { poke(f, "/contacts/overlap", 1, nan); }, "a");
+             [](hid_t f) { poke(f, "/contacts/overlap", 1, nan); }, "ap");
     add_edit("contacts_end_double", packing, "/contacts/end_i", "/contacts/end_i as doubles",
              [](hid_t f) {
                  std::vector<hsize_t> dims;
                  auto e = h5::read<double>(f, "/contacts/end_i", &dims);
                  put(f, "/contacts/end_i", e, dims);
              },
-             "a");
+             "ap");
     add_edit("run_status_missing", packing, "/run", "no /run status attribute",
-             [](hid_t f) { h5::check(H5Adelete_by_name(f, "/run", "status", H5P_DEFAULT), "delete status"); }, "a");
+             [](hid_t f) { h5::check(H5Adelete_by_name(f, "/run", "status", H5P_DEFAULT), "delete status"); }, "ap");
     add_edit("response_strain_nan", packing, "/response/bulk/strain", "NaN in /response/bulk/strain",
-             [](hid_t f) { poke(f, "/response/bulk/strain", 2, nan); }, "a");
+             [](hid_t f) { poke(f, "/response/bulk/strain", 2, nan); }, "ap");
     add_edit("response_p_rows", packing, "/response/bulk/p", "/response/bulk/p one row short",
-             [](hid_t f) { keep_rows(f, "/response/bulk/p", rows(f, "/response/bulk/p") - 1); }, "a");
+             [](hid_t f) { keep_rows(f, "/response/bulk/p", rows(f, "/response/bulk/p") - 1); }, "ap");
     return c;
 }
 
@@ -320,7 +321,8 @@ void markdown()
         std::string readers;
         if (c.bases & packing)
             for (char r : c.readers_packing)
-                readers += std::string(readers.empty() ? "" : ", ") + (r == 'f' ? "`--from`" : "`sc_analyze`");
+                readers += std::string(readers.empty() ? "" : ", ") +
+                           (r == 'f' ? "`--from`" : r == 'a' ? "`sc_analyze`" : "`scpack.load`");
         if (c.bases & checkpoint)
             readers += std::string(readers.empty() ? "" : ", ") + "`--resume`";
         std::string const what = c.what.empty() ? "truncated at a seeded-random offset" : c.what;

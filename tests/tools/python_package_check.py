@@ -53,6 +53,16 @@ with h5py.File("packing.h5", "r") as f:
                 want = obj[()]
                 ok(np.array_equal(np.asarray(node), want) and np.asarray(node).shape == want.shape,
                    f"/{name}: {want.shape} equal to h5py's")
+        if isinstance(obj, h5py.Dataset):  # a dataset's attributes: its units, in its group's .units
+            parent = p.root
+            for part in name.split("/")[:-1]:
+                parent = parent[part]
+            key = name.split("/")[-1]
+            for k, v in obj.attrs.items():
+                ok(k == "units" and isinstance(parent.units.get(key), str) and parent.units[key] == v
+                   and p.units[name] == v, f"/{name}@{k} = {v!r}: in .units")
+            n_checked += 1
+            return
         for k, v in obj.attrs.items():
             got = node.attrs[k]
             if isinstance(v, (str, bytes)):
