@@ -101,6 +101,14 @@ add_test(NAME sc_jam_cuda_no_gpu
     test $rc -eq 1 && grep -q '^sc_jam: run failed: .*no CUDA GPU found' err.txt && test ! -e nogpu.h5 && test ! -e nogpu.h5.ckpt")
 set_tests_properties(sc_jam_cuda_no_gpu PROPERTIES LABELS tools TIMEOUT 120 SKIP_RETURN_CODE 77)
 
+# The CUDA and the OpenMP-system Thrust backends in one sc_jam: no shared symbol may name the
+# backend, or the linker runs one system's code for both (thrust/system_namespace.hpp)
+if(TARGET sc_jam_thrust_omp AND TARGET sc_jam_cuda)
+  add_test(NAME sc_jam_thrust_odr
+    COMMAND bash ${tools_src}/thrust_odr.sh $<TARGET_OBJECTS:sc_jam_thrust_omp> -- $<TARGET_OBJECTS:sc_jam_cuda>)
+  set_tests_properties(sc_jam_thrust_odr PROPERTIES LABELS tools TIMEOUT 60)
+endif()
+
 # SIGTERM/SIGINT: a checkpoint at the next check window, exit 143/130, no packing and no
 # temporary file; --resume ends with the uninterrupted packing bit for bit; the protocols exit
 # the same way with nothing written

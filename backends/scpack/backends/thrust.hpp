@@ -48,9 +48,11 @@
 #include "scpack/backends/thrust/cuda_resources.hpp"
 #endif
 #include "scpack/backends/thrust/omp_thread_scope.hpp"
+#include "scpack/backends/thrust/system_namespace.hpp"
 
 namespace scpack::backends
 {
+SCPACK_THRUST_SYSTEM_BEGIN // thrust_cuda or thrust_omp (system_namespace.hpp says why)
 
 class Thrust
 {
@@ -448,4 +450,5 @@ class Thrust
 
 SCPACK_CHECK_BACKEND(Thrust);
 
+SCPACK_THRUST_SYSTEM_END
 } // namespace scpack::backends

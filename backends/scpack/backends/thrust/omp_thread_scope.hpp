@@ -7,9 +7,11 @@
 #if THRUST_DEVICE_SYSTEM != THRUST_DEVICE_SYSTEM_CUDA
 #include <omp.h>
 #endif
+#include "scpack/backends/thrust/system_namespace.hpp"
 
 namespace scpack::backends
 {
+SCPACK_THRUST_SYSTEM_BEGIN // the struct differs by system: one name each
 
 #if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
 // No OpenMP loops on CUDA: nothing to scope.
@@ -35,4 +37,5 @@ class OmpThreadScope
 };
 #endif
 
+SCPACK_THRUST_SYSTEM_END
 } // namespace scpack::backends
