@@ -93,6 +93,9 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
     prm.ekin_tol = Real(o.num("ekin", double(prm.ekin_tol)));
     prm.skin = Real(o.num("skin", double(prm.skin)));
     prm.check_interval = int(o.num("check", prm.check_interval));
+    // the library leaves warnings to its caller (MinimizeParams::precision_warning)
+    if (std::string const w = prm.precision_warning(); !w.empty())
+        std::fprintf(stderr, "bench_fire: warning: %s\n", w.c_str());
     using clock = std::chrono::steady_clock;
     auto const t_setup = clock::now();
     minimize::Minimizer<Backend, Real, Policy> m(be, packing, prm);

@@ -17,6 +17,7 @@ set(SCPACK_CORE_TESTS
   test_shape.cpp
   test_backend_contract.cpp
   test_collapse.cpp
+  test_minimizer_params.cpp
 )
 # Tests that run the engine: built once per enabled backend.
 set(SCPACK_BACKEND_TESTS

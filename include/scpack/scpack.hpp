@@ -7,9 +7,11 @@
 //   contact force, torque, energy           contact/harmonic_contact.hpp, contact/pair_geometry.hpp
 //   the conservative near-parallel rule     contact/two_point_rule.hpp
 //   periodic / Lees-Edwards box             box/periodic_box.hpp
-//   neighbour search                        neighbor/cell_grid.hpp, kernels/neighbor_kernels.hpp
+//   neighbour search                        neighbor/cell_grid.hpp, neighbor/verlet_list.hpp,
+//                                           kernels/neighbor_kernels.hpp
 //   rigid-body step (quaternions)           kernels/rigid_body.hpp, kernels/integrate.hpp
 //   FIRE step and stopping rules            minimize/fire.hpp, minimize/minimizer.hpp
+//   the minimiser's knobs and their checks  minimize/minimizer_params.hpp
 //   pressure tensor, z, f, dz               observables/contact_stats.hpp
 //   the exact geometry's view of a packing  observables/exact_geometry.hpp
 

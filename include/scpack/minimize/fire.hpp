@@ -15,38 +15,34 @@
 #include <cmath>
 
 #include "scpack/core/macros.hpp"
-#include "scpack/minimize/fire_state.hpp"
+#include "scpack/minimize/policy.hpp"
 
 namespace scpack::minimize
 {
 
-template <class Real> struct FireParams
+// fire.* in sc_jam's config; f_inc, f_dec, f_alpha, dt_max: FireSchedule (policy.hpp).
+template <class Real> struct FireParams : FireSchedule<Real>
 {
-    int n_min = 5;
-    Real f_inc = Real(1.1);
-    Real f_dec = Real(0.5);
-    Real alpha_start = Real(0.1);
-    Real f_alpha = Real(0.99);
-    Real dt_max = Real(0.2); // 10 x the default initial dt; 0.5 is past stability (README)
+    int n_min = 5;                 // N_min: steps with P > 0 before dt grows (>= 0)
+    Real alpha_start = Real(0.1);  // initial mixing alpha, in [0, 1)
+
+    void validate(Real run_dt) const
+    {
+        require_param(n_min >= 0, "fire.n_min", n_min, "must be >= 0");
+        this->validate_schedule("fire", alpha_start, run_dt);
+    }
 };
 
-// The minimiser policy: Minimizer<Backend, Real, Policy> calls Policy::Decide once per step.
+// The minimiser policy (policy.hpp): FIRE's rule after each step.
 template <class Real> struct Fire
 {
     using Params = FireParams<Real>;
     static constexpr char const* name = "fire";
 
-    struct Decide
+    struct Rule
     {
-        FireState<Real>* state;
-        StepSums<Real> const* sums;
-        Params p;
-
-        SCPACK_HD void operator()(int) const
+        SCPACK_HD static void apply(FireState<Real>& f, StepSums<Real> const& s, Params const& p)
         {
-            FireState<Real>& f = *state;
-            StepSums<Real> const s = *sums;
-            record_step(f, s);
             if (s.power > Real(0))
             {
                 Real const a = f.alpha;
@@ -69,14 +65,9 @@ template <class Real> struct Fire
             }
         }
     };
+    using Decide = PolicyDecide<Real, Params, Rule>;
 
-    static FireState<Real> initial_state(Params const& p, Real dt)
-    {
-        FireState<Real> s;
-        s.dt = dt;
-        s.alpha = p.alpha_start;
-        return s;
-    }
+    static FireState<Real> initial_state(Params const& p, Real dt) { return start_state(dt, p.alpha_start); }
 };
 
 } // namespace scpack::minimize

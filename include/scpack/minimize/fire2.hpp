@@ -13,20 +13,28 @@
 #include <cmath>
 
 #include "scpack/core/macros.hpp"
-#include "scpack/minimize/fire_state.hpp"
+#include "scpack/minimize/policy.hpp"
 
 namespace scpack::minimize
 {
 
-template <class Real> struct Fire2Params
+// fire2.* in sc_jam's config (Guenole et al.'s values); f_inc, f_dec, f_alpha, dt_max:
+// FireSchedule (policy.hpp).
+template <class Real> struct Fire2Params : FireSchedule<Real>
 {
-    int n_delay = 20;
-    Real f_inc = Real(1.1);
-    Real f_dec = Real(0.5);
-    Real alpha_start = Real(0.25);
-    Real f_alpha = Real(0.99);
-    Real dt_max = Real(0.2);
-    Real dt_min = Real(0.0004); // 0.02 dt of the default initial dt
+    int n_delay = 20;              // N_delay: P > 0 steps before dt grows, and first steps
+                                   // without dt cuts (>= 0)
+    Real alpha_start = Real(0.25); // initial mixing alpha, in [0, 1)
+    Real dt_min = Real(0.0004);    // smallest dt a cut leaves: 0.02 of the default run.dt,
+                                   // in (0, run.dt]
+
+    void validate(Real run_dt) const
+    {
+        require_param(n_delay >= 0, "fire2.n_delay", n_delay, "must be >= 0");
+        this->validate_schedule("fire2", alpha_start, run_dt);
+        require_param(dt_min > 0, "fire2.dt_min", dt_min, "must be > 0");
+        require_param(dt_min <= run_dt, "fire2.dt_min", dt_min, "must be <= run.dt = " + param_value(run_dt));
+    }
 };
 
 template <class Real> struct Fire2
@@ -34,17 +42,10 @@ template <class Real> struct Fire2
     using Params = Fire2Params<Real>;
     static constexpr char const* name = "fire2";
 
-    struct Decide
+    struct Rule
     {
-        FireState<Real>* state;
-        StepSums<Real> const* sums;
-        Params p;
-
-        SCPACK_HD void operator()(int) const
+        SCPACK_HD static void apply(FireState<Real>& f, StepSums<Real> const& s, Params const& p)
         {
-            FireState<Real>& f = *state;
-            StepSums<Real> const s = *sums;
-            record_step(f, s);
             f.backtrack = Real(0);
             if (s.power > Real(0))
             {
@@ -73,14 +74,9 @@ template <class Real> struct Fire2
             }
         }
     };
+    using Decide = PolicyDecide<Real, Params, Rule>;
 
-    static FireState<Real> initial_state(Params const& p, Real dt)
-    {
-        FireState<Real> s;
-        s.dt = dt;
-        s.alpha = p.alpha_start;
-        return s;
-    }
+    static FireState<Real> initial_state(Params const& p, Real dt) { return start_state(dt, p.alpha_start); }
 };
 
 } // namespace scpack::minimize

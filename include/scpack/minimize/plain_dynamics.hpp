@@ -3,7 +3,7 @@
 // Used by tests to check that the integrator conserves E + E_kin (velocity Verlet and the
 // quaternion update), independent of FIRE.
 
-#include "scpack/minimize/fire_state.hpp"
+#include "scpack/minimize/policy.hpp"
 
 namespace scpack::minimize
 {
@@ -12,31 +12,21 @@ template <class Real> struct PlainDynamics
 {
     struct Params
     {
+        void validate(Real) const {} // no knobs
     };
     static constexpr char const* name = "nve";
 
-    struct Decide
+    struct Rule
     {
-        FireState<Real>* state;
-        StepSums<Real> const* sums;
-        Params p;
-
-        SCPACK_HD void operator()(int) const
+        SCPACK_HD static void apply(FireState<Real>& f, StepSums<Real> const&, Params const&)
         {
-            FireState<Real>& f = *state;
-            StepSums<Real> const s = *sums;
-            record_step(f, s);
             f.mix_v = f.mix_l = Real(1);
             f.mix_f = f.mix_t = Real(0);
         }
     };
+    using Decide = PolicyDecide<Real, Params, Rule>;
 
-    static FireState<Real> initial_state(Params const&, Real dt)
-    {
-        FireState<Real> s;
-        s.dt = dt;
-        return s;
-    }
+    static FireState<Real> initial_state(Params const&, Real dt) { return start_state(dt, Real(0)); }
 };
 
 } // namespace scpack::minimize

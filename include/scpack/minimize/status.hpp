@@ -1,6 +1,7 @@
 #pragma once
-// Outcome of a minimisation and the numbers every packing records (docs/conventions.md, "Stopping rules and statuses").
+// Outcome of a minimisation, its progress reports, and the numbers every packing records (docs/conventions.md, "Stopping rules and statuses").
 
+#include <cmath>
 #include <string>
 
 namespace scpack::minimize
@@ -28,6 +29,17 @@ inline char const* to_string(Status s)
     return "unknown";
 }
 
+// Progress report at each check.
+struct Progress
+{
+    long long step;
+    double energy_per_particle;
+    double ekin_per_particle;
+    double max_force;
+    double dt;
+    double elapsed;
+};
+
 struct MinimizeResult
 {
     Status status = Status::not_converged;
@@ -46,5 +58,20 @@ struct MinimizeResult
     double wall_seconds = 0;
     double steps_per_second = 0;
 };
+
+// The residuals from the largest force and torque (squared) and the contacts' force sum:
+// infinite where there is a force but no contact to measure it against.
+inline void set_residuals(MinimizeResult& res, double max_force2, double max_torque2, long long contacts,
+                          double force_sum, double lever)
+{
+    res.max_force = std::sqrt(max_force2);
+    res.max_torque = std::sqrt(max_torque2);
+    res.mean_contact_force = contacts > 0 ? force_sum / double(contacts) : 0.0;
+    double const fc = res.mean_contact_force;
+    res.residual_force = fc > 0 ? res.max_force / fc : INFINITY;
+    res.residual_torque = fc > 0 && lever > 0 ? res.max_torque / (fc * lever) : (res.max_torque > 0 ? INFINITY : 0.0);
+    if (fc <= 0)
+        res.residual_force = res.max_force > 0 ? INFINITY : 0.0;
+}
 
 } // namespace scpack::minimize
