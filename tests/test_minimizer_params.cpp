@@ -52,15 +52,15 @@ TEST_CASE("minimiser parameters: each bad field is refused by its config name an
     std::vector<Case<minimize::Fire<double>>> const cases = {
         {[](P& p) { p.contact.k_n = 0; }, "contact.k_n = 0: must be > 0"},
         {[](P& p) { p.contact.c_n = -0.5; }, "contact.c_n = -0.5: must be >= 0"},
-        {[](P& p) { p.contact.near_parallel.threshold = 2; }, "contact.theta_thres = 2: must be in (0, pi/2] radians for this rule"},
+        {[](P& p) { p.contact.near_parallel.theta_thres = 2; }, "contact.theta_thres = 2: must be in (0, pi/2] radians for this rule"},
         {[](P& p) {
              p.contact.near_parallel.rule = NearParallelRule::lateral_miss;
-             p.contact.near_parallel.threshold = 0;
+             p.contact.near_parallel.theta_thres = 0;
          },
          "contact.theta_thres = 0: must be > 0 (a length) for lateral_miss"},
         {[](P& p) {
              p.contact.near_parallel.rule = NearParallelRule::exact;
-             p.contact.near_parallel.threshold = -1;
+             p.contact.near_parallel.theta_thres = -1;
          },
          "contact.theta_thres = -1: must be >= 0"},
         {[](P& p) {

@@ -110,14 +110,14 @@ template <class Real, class Policy = Fire<Real>> struct MinimizeParams
         double const half_pi = 0.5 * geometry::pi;
         require_param(contact.k_n > 0, "contact.k_n", contact.k_n, "must be > 0");
         require_param(contact.c_n >= 0, "contact.c_n", contact.c_n, "must be >= 0");
-        double const th = double(np.threshold);
+        double const th = double(np.theta_thres);
         if (np.rule == NearParallelRule::linear_theta || np.rule == NearParallelRule::smooth_theta)
-            require_param(th > 0 && th <= half_pi, "contact.theta_thres", np.threshold,
+            require_param(th > 0 && th <= half_pi, "contact.theta_thres", np.theta_thres,
                           "must be in (0, pi/2] radians for this rule");
         else if (np.rule == NearParallelRule::lateral_miss)
-            require_param(th > 0, "contact.theta_thres", np.threshold, "must be > 0 (a length) for lateral_miss");
+            require_param(th > 0, "contact.theta_thres", np.theta_thres, "must be > 0 (a length) for lateral_miss");
         else
-            require_param(th >= 0, "contact.theta_thres", np.threshold, "must be >= 0");
+            require_param(th >= 0, "contact.theta_thres", np.theta_thres, "must be >= 0");
         double const tp = double(np.two_point_angle);
         if (np.rule == NearParallelRule::two_point)
         {
