@@ -10,7 +10,7 @@
 #include "scpack/core/error.hpp"
 #include "scpack/core/views.hpp"
 #include "scpack/kernels/rigid_body.hpp"
-#include "scpack/minimize/fire_state.hpp"
+#include "scpack/kernels/step_state.hpp"
 
 namespace scpack::kernels
 {
@@ -18,7 +18,7 @@ namespace scpack::kernels
 template <class Real> struct Drift
 {
     ParticleView<Real> p;
-    minimize::FireState<Real> const* fire;
+    FireState<Real> const* fire;
     box::PeriodicBox<Real> box;
     Real inv_mass;
     Vec3<Real> const* ref_pos;
@@ -28,7 +28,7 @@ template <class Real> struct Drift
 
     SCPACK_HD void operator()(int i) const
     {
-        minimize::FireState<Real> const& f = *fire;
+        FireState<Real> const& f = *fire;
         Real const dt = f.dt;
         Vec3<Real> const F = p.force[i], T = p.torque[i];
         Vec3<Real> const x_start = p.pos[i] + f.backtrack * p.vel[i];
@@ -55,7 +55,7 @@ template <class Real> struct Drift
 template <class Real> struct Kick
 {
     ParticleView<Real> p;
-    minimize::FireState<Real> const* fire;
+    FireState<Real> const* fire;
     Real inv_mass;
 
     SCPACK_HD void operator()(int i) const
@@ -70,13 +70,13 @@ template <class Real> struct StepSumsOf
 {
     ParticleView<Real> p;
     Real mass;
-    minimize::FireState<Real> const* fire; // dt of the step just taken
+    FireState<Real> const* fire; // dt of the step just taken
 
-    SCPACK_HD minimize::StepSums<Real> operator()(int i) const
+    SCPACK_HD StepSums<Real> operator()(int i) const
     {
         Vec3<Real> const v = p.vel[i], F = p.force[i], L = p.angmom[i], T = p.torque[i];
         Vec3<Real> const w = p.inv_inertia[i] * L;
-        minimize::StepSums<Real> s;
+        StepSums<Real> s;
         s.power = dot(F, v) + dot(T, w);
         s.v2 = norm2(v);
         s.f2 = norm2(F);
