@@ -191,9 +191,10 @@ TEST_CASE("pair force and torques are -grad E (pair_geometry, finite differences
         REQUIRE(contact::pair_geometry(1, 0, s.pos.data(), s.axis.data(), s.half.data(), dij, box, np, gji));
         contact::ContactParams<double> cp;
         cp.k_n = 1.0;
-        double const fn_ij = contact::normal_force(dij - gij.dist, 0.0, cp);
-        double const fn_ji = contact::normal_force(dij - gji.dist, 0.0, cp);
-        Vec3<double> const fij = fn_ij * gij.normal, fji = fn_ji * gji.normal;
+        auto const cij = contact::harmonic_contact<false>(cp, gij, dij, s.axis[0], 0.0);
+        auto const cji = contact::harmonic_contact<false>(cp, gji, dij, s.axis[1], 0.0);
+        double const fn_ij = cij.magnitude;
+        Vec3<double> const fij = cij.force, fji = cji.force;
         // repulsive: along the centre-to-centre side of the contact, n from j to i
         REQUIRE(fn_ij > 0);
         REQUIRE(dot(fij, gij.r) > 0);
@@ -204,7 +205,7 @@ TEST_CASE("pair force and torques are -grad E (pair_geometry, finite differences
         REQUIRE(gij.s_i == gji.s_j);
         REQUIRE(gij.s_j == gji.s_i);
         std::vector<Vec3<double>> const F = {fij, fji};
-        std::vector<Vec3<double>> const T = {cross(gij.s_i * s.axis[0], fij), cross(gji.s_i * s.axis[1], fji)};
+        std::vector<Vec3<double>> const T = {cij.torque, cji.torque};
         check_gradients(s, F, T);
         // a sphere feels no torque, and no rod a torque about its own axis
         for (int k = 0; k < 2; ++k)

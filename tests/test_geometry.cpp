@@ -374,3 +374,33 @@ TEST_CASE("near-parallel blend: weight and distance bounds", "[geometry][blend]"
         }
     }
 }
+
+#include <string>
+#include <type_traits>
+
+#include "scpack/contact/pair_rules.hpp"
+#include "scpack/geometry/near_parallel_rule_name.hpp"
+
+TEST_CASE("every near-parallel rule is evaluated by a registered pair rule that serves it", "[geometry][rules]")
+{
+    // A rule added to NearParallelRule (and named) but not to contact::PairRules would fall to
+    // the last registered rule, which does not serve it.
+    int named = 0;
+    for (int v = 0; v < 64; ++v)
+    {
+        auto const r = static_cast<NearParallelRule>(v);
+        if (std::string(to_string(r)) == "?")
+            continue;
+        ++named;
+        bool served = false;
+        scpack::contact::with_pair_rule(r, [&](auto rule) { served = decltype(rule)::serves(r); });
+        INFO(to_string(r));
+        CHECK(served);
+    }
+    CHECK(named >= 5); // exact, linear_theta, smooth_theta, lateral_miss, two_point at least
+    bool two_point = false;
+    scpack::contact::with_pair_rule(NearParallelRule::two_point, [&](auto rule) {
+        two_point = std::is_same_v<decltype(rule), scpack::contact::TwoPointRule>;
+    });
+    CHECK(two_point);
+}

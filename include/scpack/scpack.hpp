@@ -6,6 +6,7 @@
 //   segment distance, near-parallel blend   geometry/segment_distance.hpp
 //   contact force, torque, energy           contact/harmonic_contact.hpp, contact/pair_geometry.hpp
 //   the conservative near-parallel rule     contact/two_point_rule.hpp
+//   the pair rules, the loop over contacts  contact/pair_rules.hpp, contact/contact_visitor.hpp
 //   periodic / Lees-Edwards box             box/periodic_box.hpp
 //   neighbour search                        neighbor/cell_grid.hpp, kernels/neighbor_kernels.hpp
 //   rigid-body step (quaternions)           kernels/rigid_body.hpp, kernels/integrate.hpp
@@ -15,6 +16,7 @@
 
 #include "scpack/box/periodic_box.hpp"
 #include "scpack/contact/harmonic_contact.hpp"
+#include "scpack/contact/pair_rules.hpp"
 #include "scpack/contact/two_point_rule.hpp"
 #include "scpack/geometry/segment_distance.hpp"
 #include "scpack/geometry/spherocylinder.hpp"

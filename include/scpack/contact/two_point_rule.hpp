@@ -34,7 +34,11 @@
 
 #include <cmath>
 
+#include "scpack/box/periodic_box.hpp"
+#include "scpack/contact/contact_params.hpp"
+#include "scpack/contact/pair_contact.hpp"
 #include "scpack/contact/pair_geometry.hpp"
+#include "scpack/core/views.hpp"
 #include "scpack/geometry/segment_distance.hpp"
 
 namespace scpack::contact
@@ -202,16 +206,6 @@ SCPACK_HD inline TwoPointResult<Real> two_point_interaction(Vec3<Real> r0, Vec3<
 }
 
 // One pair in the periodic box as participant i sees it (canonical order, like pair_geometry).
-template <class Real> struct PairContact
-{
-    Vec3<Real> force;   // elastic force on i
-    Vec3<Real> torque;  // on i, about its centre
-    Real energy;        // the pair's energy
-    Real s_i, s_j;      // location (force-weighted over the terms)
-    Vec3<Real> com_sep; // R_ij of the interacting images
-    Vec3<int> image;    // R_ij = R_i - R_j - H image
-};
-
 // Returns false when the rods do not touch in the exact geometry (then U = 0: every distance
 // the rule uses is one between backbone points, never below the exact one).
 template <class Real>
@@ -219,40 +213,45 @@ SCPACK_HD inline bool two_point_pair(int i, int j, Vec3<Real> const* pos, Vec3<R
                                      Real const* half_len, Real contact_dist, box::PeriodicBox<Real> const& box,
                                      Real k, Real angle, PairContact<Real>& c)
 {
-    bool const flip = i > j;
-    int const a = flip ? j : i;
-    int const b = flip ? i : j;
-    Vec3<int> image;
-    Vec3<Real> const r0 = box.min_image(pos[a] - pos[b], &image);
-    Real const ha = half_len[a], hb = half_len[b];
-    Real const reach = ha + hb + contact_dist;
-    if (norm2(r0) >= reach * reach)
+    PairFrame<Real> f;
+    if (!pair_frame(i, j, pos, axis, half_len, contact_dist, box, f))
         return false;
-    Vec3<Real> const ua = axis[a], ub = axis[b];
-    auto const ex = geometry::closest_points_exact(r0, ua, ha, ub, hb);
-    if (ex.dist2 >= contact_dist * contact_dist)
-        return false;
-    TwoPointResult<Real> const t = two_point_interaction(r0, ua, ha, ub, hb, ex, contact_dist, k, angle);
+    TwoPointResult<Real> const t = two_point_interaction(f.r0, f.ua, f.ha, f.ub, f.hb, f.exact, contact_dist, k, angle);
     c.energy = t.energy;
-    if (!flip)
-    {
-        c.force = t.force;
-        c.torque = t.torque_a;
-        c.s_i = t.s_a;
-        c.s_j = t.s_b;
-        c.com_sep = r0;
-        c.image = image;
-    }
-    else
-    {
-        c.force = -t.force;
-        c.torque = t.torque_b;
-        c.s_i = t.s_b;
-        c.s_j = t.s_a;
-        c.com_sep = -r0;
-        c.image = {-image.x, -image.y, -image.z};
-    }
+    c.energy_share = Real(0.5) * t.energy;
+    c.force = f.flip ? -t.force : t.force;
+    c.torque = f.flip ? t.torque_b : t.torque_a;
+    c.s_i = f.flip ? t.s_b : t.s_a;
+    c.s_j = f.flip ? t.s_a : t.s_b;
+    c.com_sep = f.com_sep();
+    c.image = f.image_of_j();
     return true;
 }
+
+// The pair rule of two_point (registered in contact/pair_rules.hpp).
+struct TwoPointRule
+{
+    static constexpr bool serves(geometry::NearParallelRule r) { return r == geometry::NearParallelRule::two_point; }
+
+    template <bool Damped, class Real>
+    SCPACK_HD static bool evaluate(ParticleView<Real> const& p, int i, int j, Real d, box::PeriodicBox<Real> const& box,
+                                   ContactParams<Real> const& prm, PairContact<Real>& c)
+    {
+        static_assert(!Damped, "two_point has no damping (Minimizer::validate_params)");
+        return two_point_pair(i, j, p.pos, p.axis, p.half_len, d, box, prm.k_n, prm.near_parallel.two_point_angle, c);
+    }
+
+    // What records and tallies read: the pair's net force (its -dE/dR_i, which the pressure
+    // tensor needs) and its size, the overlap of a single contact of the same energy (so that
+    // E = sum k delta^2 / 2 still holds), the normal along the force. End or side is judged on
+    // the force-weighted location of the rule's terms.
+    template <class Real> SCPACK_HD static void describe(ContactParams<Real> const& prm, PairContact<Real>& c)
+    {
+        c.overlap = equivalent_overlap(c.energy, prm.k_n);
+        Real const f = norm(c.force);
+        c.magnitude = f;
+        c.normal = f > Real(0) ? (Real(1) / f) * c.force : Vec3<Real>{0, 0, 0};
+    }
+};
 
 } // namespace scpack::contact

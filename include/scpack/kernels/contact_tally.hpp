@@ -2,8 +2,8 @@
 // Sum of contact-force magnitudes and contact count (each pair once), for the residual test
 // "max |F| small against the mean contact force". Run only at convergence checks.
 
-#include "scpack/contact/harmonic_contact.hpp"
-#include "scpack/contact/two_point_rule.hpp"
+#include "scpack/contact/contact_visitor.hpp"
+#include "scpack/contact/pair_rules.hpp"
 #include "scpack/core/views.hpp"
 
 namespace scpack::kernels
@@ -35,37 +35,14 @@ template <class Real> struct TallyContacts
     SCPACK_HD ContactTally<Real> operator()(int i) const
     {
         ContactTally<Real> t;
-        int const m = nbrs.count[i];
-        int const* list = nbrs.list + i * nbrs.stride;
-        for (int k = 0; k < m; ++k)
-        {
-            int const j = list[k];
-            if (j < i)
-                continue;
-            Real const dij = contact::pair_contact_distance(p.diam[i], p.diam[j]);
-            Real overlap, force;
-            if (params.near_parallel.rule == geometry::NearParallelRule::two_point)
-            {
-                // the pair's net force and the overlap of a single contact of the same energy
-                contact::PairContact<Real> c;
-                if (!contact::two_point_pair(i, j, p.pos, p.axis, p.half_len, dij, box, params.k_n,
-                                             params.near_parallel.two_point_angle, c))
-                    continue;
-                overlap = contact::equivalent_overlap(c.energy, params.k_n);
-                force = norm(c.force);
-            }
-            else
-            {
-                contact::PairGeometry<Real> g;
-                if (!contact::pair_geometry(i, j, p.pos, p.axis, p.half_len, dij, box, params.near_parallel, g))
-                    continue;
-                overlap = dij - g.dist;
-                force = params.k_n * overlap;
-            }
-            t.force_sum += force;
-            t.max_overlap = overlap > t.max_overlap ? overlap : t.max_overlap;
-            t.contacts += 1;
-        }
+        contact::with_pair_rule(params.near_parallel.rule, [&](auto rule) {
+            using Rule = decltype(rule);
+            contact::for_each_contact_once<Rule>(p, nbrs, box, params, i, [&](int, contact::PairContact<Real> const& c) {
+                t.force_sum += c.magnitude;
+                t.max_overlap = c.overlap > t.max_overlap ? c.overlap : t.max_overlap;
+                t.contacts += 1;
+            });
+        });
         return t;
     }
 };

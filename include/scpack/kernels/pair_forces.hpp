@@ -1,15 +1,16 @@
 #pragma once
 // Contact forces, torques and energies: one thread per rod over its full neighbour list, so
 // thread i writes only slot i (no atomics); each pair is evaluated by both participants in
-// canonical order (contact/pair_geometry.hpp), so f_ji = -f_ij exactly.
+// canonical order (contact/pair_geometry.hpp), so f_ji = -f_ij exactly. The loop and the law
+// are contact/'s (contact_visitor.hpp, pair_rules.hpp); this pass sums and stores.
 
-#include "scpack/contact/harmonic_contact.hpp"
-#include "scpack/contact/two_point_rule.hpp"
-#include "scpack/core/atomic.hpp"
-#include "scpack/core/error.hpp"
+#include <type_traits>
+
+#include "scpack/contact/contact_visitor.hpp"
+#include "scpack/contact/pair_rules.hpp"
 #include "scpack/core/views.hpp"
 #include "scpack/kernels/neighbor_kernels.hpp"
-#include "scpack/minimize/fire_state.hpp"
+#include "scpack/kernels/step_state.hpp"
 
 namespace scpack::kernels
 {
@@ -24,21 +25,21 @@ template <class Real> struct PairPartial
 
 // Damped: whether c_n != 0 (the velocity term is compiled out otherwise).
 // KickAfter: fuse the second half kick (only without damping: damping reads j's velocity).
-// TwoPoint: the conservative rule two_point (contact/two_point_rule.hpp); it must match
-// params.near_parallel.rule (the Minimizer picks it). A compile-time choice, so that the
-// kernel of the other rules is the same code, with the same register use, as without it.
+// Rule: the pair rule (contact/pair_rules.hpp); it must serve params.near_parallel.rule (the
+// Minimizer picks it). A compile-time choice, so that the kernel of one rule carries no code,
+// and no register use, of another.
 //
 // The functor is "grouped": partial(i, lane, lanes) sums the list entries k = lane, lane +
 // lanes, ...; combine() adds partials; finish() stores the total. A backend may give each rod
 // a group of threads (the CUDA backend uses a tile of threads and a shuffle reduction) or
 // call operator()(i), which is the whole list on one thread.
-template <class Real, bool Damped, bool KickAfter, bool TwoPoint = false> struct PairForces
+template <class Real, bool Damped, bool KickAfter, class Rule> struct PairForcesOf
 {
     ParticleView<Real> p;
     NeighborView nbrs;
     box::PeriodicBox<Real> box;
     contact::ContactParams<Real> params;
-    minimize::FireState<Real> const* fire; // dt for the fused kick
+    FireState<Real> const* fire; // dt for the fused kick
     Real inv_mass;
     RebuildEpilogue upkeep; // every build kernel has run: reset the cells, count the rebuild
 
@@ -47,59 +48,13 @@ template <class Real, bool Damped, bool KickAfter, bool TwoPoint = false> struct
     SCPACK_HD Partial partial(int i, int lane, int lanes) const
     {
         static_assert(!(Damped && KickAfter), "damping reads neighbours' velocities: kick separately");
-        static_assert(!(Damped && TwoPoint), "two_point has no damping (Minimizer::validate_params)");
-        if constexpr (TwoPoint)
-            return partial_two_point(i, lane, lanes);
         Partial out;
-        Real const di = p.diam[i];
-        Vec3<Real> const ui = p.axis[i];
-        int const m = nbrs.count[i];
-        int const* list = nbrs.list + i * nbrs.stride;
-        for (int k = lane; k < m; k += lanes)
-        {
-            int const j = list[k];
-            Real const dij = contact::pair_contact_distance(di, p.diam[j]);
-            contact::PairGeometry<Real> g;
-            if (!contact::pair_geometry(i, j, p.pos, p.axis, p.half_len, dij, box, params.near_parallel, g))
-                continue;
-            Real const overlap = dij - g.dist;
-            Real fn = params.k_n * overlap;
-            if constexpr (Damped)
-            {
-                Vec3<Real> const wi = p.inv_inertia[i] * p.angmom[i];
-                Vec3<Real> const wj = p.inv_inertia[j] * p.angmom[j];
-                Vec3<Real> const vc = p.vel[i] + cross(wi, g.s_i * ui) - p.vel[j] - cross(wj, g.s_j * p.axis[j]);
-                fn -= params.c_n * dot(vc, g.normal);
-            }
-            Vec3<Real> const f = fn * g.normal;
-            out.force += f;
-            out.torque += cross(g.s_i * ui, f);
-            out.energy += Real(0.25) * params.k_n * overlap * overlap; // half of k delta^2 / 2
-        }
-        return out;
-    }
-
-    // The conservative rule: the pair's force and this rod's torque are the gradient of the
-    // rule's energy (contact/two_point_rule.hpp), not a single contact force with its lever.
-    // Damping is refused with it, so there is no velocity term.
-    SCPACK_HD Partial partial_two_point(int i, int lane, int lanes) const
-    {
-        Partial out;
-        Real const di = p.diam[i];
-        int const m = nbrs.count[i];
-        int const* list = nbrs.list + i * nbrs.stride;
-        for (int k = lane; k < m; k += lanes)
-        {
-            int const j = list[k];
-            Real const dij = contact::pair_contact_distance(di, p.diam[j]);
-            contact::PairContact<Real> c;
-            if (!contact::two_point_pair(i, j, p.pos, p.axis, p.half_len, dij, box, params.k_n,
-                                         params.near_parallel.two_point_angle, c))
-                continue;
-            out.force += c.force;
-            out.torque += c.torque;
-            out.energy += Real(0.5) * c.energy;
-        }
+        contact::for_each_contact<Rule, Damped>(p, nbrs, box, params, i, lane, lanes,
+                                                [&](int, contact::PairContact<Real> const& c) {
+                                                    out.force += c.force;
+                                                    out.torque += c.torque;
+                                                    out.energy += c.energy_share;
+                                                });
         return out;
     }
 
@@ -127,5 +82,11 @@ template <class Real, bool Damped, bool KickAfter, bool TwoPoint = false> struct
 
     SCPACK_HD void operator()(int i) const { finish(i, partial(i, 0, 1)); }
 };
+
+// The Minimizer's spelling: TwoPoint picks two_point's rule, else the rules that move the
+// contact location (contact::with_pair_rule names any registered rule instead).
+template <class Real, bool Damped, bool KickAfter, bool TwoPoint = false>
+using PairForces =
+    PairForcesOf<Real, Damped, KickAfter, std::conditional_t<TwoPoint, contact::TwoPointRule, contact::LocationRules>>;
 
 } // namespace scpack::kernels

@@ -1,6 +1,6 @@
 #pragma once
 // Observables of one packing from its contact list (docs/conventions.md, "Observables of one packing"). Host code, run once per
-// packing. Contacts are the i < j records of kernels::ContactRecord.
+// packing. Contacts are the i < j records of contact::ContactRecord.
 //
 //   N_r  rattlers: rods without contacts (the paper's rule)
 //   z    = 2 N_c / (N - N_r);  z_e end incidences per non-rattler;  z_s = z - z_e
@@ -13,7 +13,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "scpack/kernels/contacts.hpp"
+#include "scpack/contact/contact_record.hpp"
 #include "scpack/packing.hpp"
 
 namespace scpack::observables
@@ -42,7 +42,7 @@ struct PackingObservables
 
 template <class Real>
 PackingObservables compute_observables(Packing<Real> const& packing,
-                                       std::vector<kernels::ContactRecord<Real>> const& contacts, double k_n)
+                                       std::vector<contact::ContactRecord<Real>> const& contacts, double k_n)
 {
     PackingObservables o;
     std::size_t const n = packing.size();

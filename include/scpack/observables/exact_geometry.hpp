@@ -14,7 +14,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "scpack/kernels/contacts.hpp"
+#include "scpack/contact/contact_record.hpp"
 #include "scpack/observables/contact_stats.hpp"
 #include "scpack/packing.hpp"
 
@@ -35,7 +35,7 @@ struct ExactGeometryDiagnostics
 
 template <class Real>
 ExactGeometryDiagnostics exact_geometry_diagnostics(Packing<Real> const& packing,
-                                                    std::vector<kernels::ContactRecord<Real>> const& exact_contacts,
+                                                    std::vector<contact::ContactRecord<Real>> const& exact_contacts,
                                                     PackingObservables const& model, PackingObservables const& exact)
 {
     ExactGeometryDiagnostics d;
