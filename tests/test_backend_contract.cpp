@@ -6,6 +6,13 @@
 
 #include "catch_compat.hpp"
 #include "scpack/backends/openmp.hpp"
+#include "scpack/box/deformation.hpp"
+#include "scpack/kernels/contact_tally.hpp"
+#include "scpack/kernels/contacts.hpp"
+#include "scpack/kernels/integrate.hpp"
+#include "scpack/kernels/neighbor_kernels.hpp"
+#include "scpack/kernels/pair_forces.hpp"
+#include "scpack/kernels/reorder.hpp"
 
 #if SCPACK_HAVE_BACKEND_CONCEPT
 namespace
@@ -36,6 +43,26 @@ static_assert(scpack::backends::ExecutionBackend<scpack::backends::OpenMP>);
 static_assert(!scpack::backends::ExecutionBackend<NoRead>);
 static_assert(!scpack::backends::ExecutionBackend<int>);
 #endif
+
+// Every functor the step and the observables launch is trivially copyable (backends copy it
+// to the device by value); each launch checks its own, this lists them all in one place.
+namespace
+{
+using scpack::backends::launchable_v;
+namespace k = scpack::kernels;
+namespace c = scpack::contact;
+static_assert(launchable_v<k::PairForces<double, false, true>> && launchable_v<k::PairForces<double, true, false>> &&
+              launchable_v<k::PairForces<float, false, false, true>>);
+static_assert(launchable_v<k::PairForcesOf<double, false, false, c::LocationRules>>);
+static_assert(launchable_v<k::TallyContacts<double>> && launchable_v<k::CombineTally<double>> &&
+              launchable_v<k::EnumerateContacts<double>> && launchable_v<k::CountNeighbors> && launchable_v<k::SumLL>);
+static_assert(launchable_v<k::Drift<double>> && launchable_v<k::Kick<double>> && launchable_v<k::StepSumsOf<double>> &&
+              launchable_v<k::CombineStepSums<double>> && launchable_v<k::ReorderRods<double>>);
+static_assert(launchable_v<k::ClearCells> && launchable_v<k::BinRods<double>> && launchable_v<k::SortCells> &&
+              launchable_v<k::BuildVerlet<double>> && launchable_v<k::RebuildEpilogue> &&
+              launchable_v<k::FinishRebuild> && launchable_v<k::AndThen<k::FinishRebuild, k::ClearCells>>);
+static_assert(launchable_v<scpack::box::AffineStep<double>> && launchable_v<scpack::box::AffineMapCentres<double>>);
+} // namespace
 
 TEST_CASE("backend contract: checked at compile time", "[backend]")
 {

@@ -13,6 +13,11 @@
 using namespace scpack;
 using test_harness::random_scene;
 
+// The backend contract holds for the Thrust backend of this build (Thrust's OpenMP device
+// system, or CUDA under nvcc), checked here as well as at the end of thrust.hpp.
+static_assert(SCPACK_HAVE_BACKEND_CONCEPT == 1, "the backend concept must be checked by this compiler");
+static_assert(backends::ExecutionBackend<backends::Thrust>);
+
 TEST_CASE("forces, torques and energy agree with the OpenMP backend to round-off", "[cross-backend]")
 {
     for (double alpha : {4.0, 10.0})

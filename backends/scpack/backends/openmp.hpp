@@ -88,6 +88,7 @@ class OpenMP
     template <class T, class F, class Op, class Then>
     void transform_reduce_then(std::size_t n, F const& f, T init, Op const& op, T* out, Then const& then) const
     {
+        static_assert(launchable_v<Then>, "a functor run by a backend must be trivially copyable");
         transform_reduce_into(n, f, init, op, out);
         then(0);
     }

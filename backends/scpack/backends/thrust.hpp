@@ -21,7 +21,6 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -32,9 +31,6 @@
 #include "scpack/core/error.hpp"
 
 #if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
-#include <cooperative_groups.h>
-#include <cub/block/block_reduce.cuh>
-#include <cub/device/device_reduce.cuh>
 #include <cuda_runtime.h>
 #define SCPACK_THRUST_CUDA 1
 #else
@@ -44,7 +40,9 @@
 #endif
 
 #if SCPACK_THRUST_CUDA
+#include "scpack/backends/thrust/cuda_graphs.hpp"
 #include "scpack/backends/thrust/cuda_kernels.hpp"
+#include "scpack/backends/thrust/cuda_launches.hpp"
 #include "scpack/backends/thrust/cuda_resources.hpp"
 #endif
 #include "scpack/backends/thrust/omp_thread_scope.hpp"
@@ -172,15 +170,7 @@ class Thrust
         static_assert(launchable_v<F>, "a functor run by a backend must be trivially copyable");
 #if SCPACK_THRUST_CUDA
         if (!res_->thrust_for_each)
-        {
-            if (n == 0)
-                return;
-            long long const m = static_cast<long long>(n);
-            unsigned const blocks = unsigned((m + detail::kForEachBlock - 1) / detail::kForEachBlock);
-            detail::for_each_kernel<<<blocks, detail::kForEachBlock, 0, res_->stream>>>(m, f);
-            cuda_check(cudaGetLastError(), "for_each kernel launch");
-            return;
-        }
+            return detail::launch_for_each(*res_, n, f);
 #endif
         [[maybe_unused]] auto const scope = thread_scope();
         thrust::for_each_n(policy(), thrust::counting_iterator<int>(0), static_cast<long long>(n), f);
@@ -191,7 +181,7 @@ class Thrust
     void set_thrust_for_each(bool on)
     {
 #if SCPACK_THRUST_CUDA
-        set_graph_option(&Resources::thrust_for_each, on);
+        detail::set_graph_option(*res_, &Resources::thrust_for_each, on);
 #else
         (void)on;
 #endif
@@ -200,15 +190,9 @@ class Thrust
     // Grouped functor (partial/combine/finish): on CUDA a tile of group_size threads per index.
     template <class F> void for_each_grouped(std::size_t n, F const& f) const
     {
+        static_assert(launchable_v<F>, "a functor run by a backend must be trivially copyable");
 #if SCPACK_THRUST_CUDA
-        if (n == 0)
-            return;
-        int const g = res_->group_size;
-        unsigned const blocks = detail::blocks_for(n, g);
-        detail::with_width(g, [&](auto width) {
-            detail::grouped_kernel<decltype(width)::value><<<blocks, detail::kBlock, 0, res_->stream>>>((long long)n, f);
-        });
-        cuda_check(cudaGetLastError(), "grouped kernel launch");
+        detail::launch_grouped(*res_, n, f);
 #else
         for_each(n, f);
 #endif
@@ -218,6 +202,7 @@ class Thrust
     // (the functor's natural width, a power of two) raised until the launch fills the GPU.
     template <class F> void for_each_tiled(std::size_t n, int lanes_hint, F const& f) const
     {
+        static_assert(launchable_v<F>, "a functor run by a backend must be trivially copyable");
 #if SCPACK_THRUST_CUDA
         if (n == 0)
             return;
@@ -226,12 +211,7 @@ class Thrust
             for_each(n, f); // one thread per index (for comparison)
             return;
         }
-        int const g = tile_width(n, lanes_hint);
-        unsigned const blocks = detail::blocks_for(n, g);
-        detail::with_width(g, [&](auto width) {
-            detail::tiled_kernel<decltype(width)::value><<<blocks, detail::kBlock, 0, res_->stream>>>((long long)n, f);
-        });
-        cuda_check(cudaGetLastError(), "tiled kernel launch");
+        detail::launch_tiled(*res_, n, lanes_hint, f);
 #else
         (void)lanes_hint;
         for_each(n, f);
@@ -268,15 +248,7 @@ class Thrust
     {
         static_assert(launchable_v<F> && launchable_v<Op>, "a functor run by a backend must be trivially copyable");
 #if SCPACK_THRUST_CUDA
-        auto it = thrust::make_transform_iterator(thrust::counting_iterator<int>(0), f);
-        std::size_t bytes = 0;
-        cuda_check(cub::DeviceReduce::Reduce(nullptr, bytes, it, out, static_cast<long long>(n), op, init,
-                                             res_->stream),
-                   "cub reduce (size)");
-        res_->reserve(res_->temp, res_->temp_bytes, bytes);
-        cuda_check(cub::DeviceReduce::Reduce(res_->temp, bytes, it, out, static_cast<long long>(n), op, init,
-                                             res_->stream),
-                   "cub reduce");
+        detail::cub_reduce_into(*res_, n, f, init, op, out);
 #else
         [[maybe_unused]] auto const scope = thread_scope();
         *out = thrust::transform_reduce(policy(), thrust::counting_iterator<int>(0),
@@ -290,25 +262,14 @@ class Thrust
     template <class T, class F, class Op, class Then>
     void transform_reduce_then(std::size_t n, F const& f, T init, Op const& op, T* out, Then const& then) const
     {
+        static_assert(launchable_v<F> && launchable_v<Op> && launchable_v<Then>,
+                      "a functor run by a backend must be trivially copyable");
 #if SCPACK_THRUST_CUDA
-        constexpr int block = detail::kReduceBlock;
-        if (!res_->fuse_reductions)
-        {
-            transform_reduce_into(n, f, init, op, out);
-            for_each(1, then);
-            return;
-        }
-        long long const m = static_cast<long long>(n);
-        auto const [chunk, blocks] = reduce_layout(n);
-        std::size_t const bytes = std::size_t(blocks) * sizeof(T);
-        res_->reserve(res_->partials, res_->partial_bytes, bytes);
-        detail::reduce_then_kernel<block><<<blocks, block, 0, res_->stream>>>(
-            m, chunk, f, init, op, out, then, static_cast<T*>(res_->partials), res_->ticket_word());
-        cuda_check(cudaGetLastError(), "reduce-then kernel launch");
-#else
+        if (res_->fuse_reductions)
+            return detail::launch_reduce_then(*res_, n, f, init, op, out, then);
+#endif
         transform_reduce_into(n, f, init, op, out);
         for_each(1, then);
-#endif
     }
 
     // for_each_grouped(n, f), then transform_reduce_then(n, g, ...), where g(i) may read what
@@ -340,51 +301,12 @@ class Thrust
         body();
     }
 
-    // A batch of `count` identical steps. On CUDA the batch is captured once per
-    // (generation, count) into a graph and replayed; `generation` changes whenever buffers or
-    // the box change, since the graph holds the kernels' arguments by value.
+    // A batch of `count` identical steps: on CUDA captured in graphs and replayed
+    // (thrust/cuda_graphs.hpp), elsewhere a loop.
     template <class Step> void run_steps(int count, std::uint64_t generation, Step const& step) const
     {
 #if SCPACK_THRUST_CUDA
-        if (!res_->use_graphs || count < 2)
-        {
-            for (int k = 0; k < count; ++k)
-                step();
-            return;
-        }
-        if (generation != res_->graph_generation)
-        {
-            res_->clear_graphs();
-            res_->graph_generation = generation;
-        }
-        auto found = res_->graphs.find(count);
-        if (found == res_->graphs.end())
-        {
-            step(); // one uncaptured step first: sizes every temporary buffer
-            --count;
-            if (count < 2)
-            {
-                for (int k = 0; k < count; ++k)
-                    step();
-                return;
-            }
-            found = res_->graphs.find(count);
-        }
-        if (found == res_->graphs.end())
-        {
-            cudaGraph_t graph;
-            cudaGraphExec_t exec;
-            cuda_check(cudaStreamBeginCapture(res_->stream, cudaStreamCaptureModeThreadLocal), "begin capture");
-            res_->capturing = true;
-            for (int k = 0; k < count; ++k)
-                step();
-            res_->capturing = false;
-            cuda_check(cudaStreamEndCapture(res_->stream, &graph), "end capture");
-            cuda_check(cudaGraphInstantiate(&exec, graph, 0), "graph instantiate");
-            cudaGraphDestroy(graph);
-            found = res_->graphs.emplace(count, exec).first;
-        }
-        cuda_check(cudaGraphLaunch(found->second, res_->stream), "graph launch");
+        detail::run_steps_in_graphs(*res_, count, generation, step);
 #else
         (void)generation;
         for (int k = 0; k < count; ++k)
@@ -404,41 +326,6 @@ class Thrust
 
     // Held for the duration of each launch that may reach an OpenMP loop (see OmpThreadScope).
     OmpThreadScope thread_scope() const { return OmpThreadScope(threads()); }
-
-#if SCPACK_THRUST_CUDA
-    // Set a switch that changes which kernels a step launches: cached graphs were captured
-    // the other way, so they go when it changes.
-    void set_graph_option(bool Resources::*option, bool on) const
-    {
-        if (res_.get()->*option != on)
-            res_->clear_graphs();
-        res_.get()->*option = on;
-    }
-
-    // Lanes per index of a tiled launch: the hint (4..32) raised until the launch fills the GPU,
-    // unless set_tile_lanes fixed it.
-    int tile_width(std::size_t n, int lanes_hint) const
-    {
-        int g = lanes_hint < 4 ? 4 : (lanes_hint > 32 ? 32 : lanes_hint);
-        while (g < 32 && static_cast<long long>(n) * g < res_->resident_threads())
-            g *= 2;
-        if (res_->tile_lanes > 1)
-            g = res_->tile_lanes;
-        return g;
-    }
-
-    // The one-kernel reduction's chunks: about two blocks per SM, each a whole number of
-    // block-widths (kReduceBlock) of indices.
-    std::pair<long long, unsigned> reduce_layout(std::size_t n) const
-    {
-        constexpr long long block = detail::kReduceBlock;
-        long long const m = static_cast<long long>(n);
-        long long const max_blocks = std::max(1LL, res_->resident_threads() / 1024);
-        long long chunk = ((m + max_blocks - 1) / max_blocks + block - 1) / block * block;
-        chunk = chunk < block ? block : chunk;
-        return {chunk, unsigned(m > 0 ? (m + chunk - 1) / chunk : 1)};
-    }
-#endif
 
     std::shared_ptr<Resources> res_;
 #if !SCPACK_THRUST_CUDA
