@@ -28,14 +28,21 @@ if(SCPACK_ENABLE_CUDA)
     set(CMAKE_CUDA_COMPILER /usr/local/cuda/bin/nvcc)
   endif()
   enable_language(CUDA)
-  # CMake 3.25 does not know the CUDA20 dialect of nvcc 13: declare 17 (else CXX_STANDARD 20 is
-  # inherited and refused) and pass -std=c++20 directly, which comes last and wins.
-  set(CMAKE_CUDA_STANDARD 17)
+  # CMake 3.25 knows no C++20 dialect flag for nvcc (13 has it): name it, so that CUDA code is
+  # C++20 like the host code (the backend concept, backends/scpack/backends/backend_concept.hpp,
+  # is checked under nvcc too). Declaring 17 and passing -std=c++20 did not work: CMake's
+  # -std=c++17 came last and won.
+  if(NOT CMAKE_CUDA20_STANDARD_COMPILE_OPTION)
+    set(CMAKE_CUDA20_STANDARD_COMPILE_OPTION "-std=c++20")
+    set(CMAKE_CUDA20_EXTENSION_COMPILE_OPTION "-std=c++20")
+  endif()
+  set(CMAKE_CUDA_STANDARD 20)
+  set(CMAKE_CUDA_STANDARD_REQUIRED ON)
   find_package(CUDAToolkit REQUIRED)
   add_library(scpack_thrust_cuda INTERFACE)
   add_library(scpack::thrust_cuda ALIAS scpack_thrust_cuda)
   target_link_libraries(scpack_thrust_cuda INTERFACE scpack_core CUDA::cudart)
   target_compile_options(scpack_thrust_cuda INTERFACE
-    $<$<COMPILE_LANGUAGE:CUDA>:-std=c++20 --expt-relaxed-constexpr -Xcompiler=-fopenmp>)
+    $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -Xcompiler=-fopenmp>)
   target_link_options(scpack_thrust_cuda INTERFACE -fopenmp)
 endif()

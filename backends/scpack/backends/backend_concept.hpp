@@ -46,9 +46,10 @@ struct Body
 };
 } // namespace contract
 
-// nvcc under CMake 3.25 gets -std=c++17 after our -std=c++20 (cmake/scpack_thrust.cmake), so
-// the concept is checked by the host compilers, which build the same backend sources (OpenMP,
-// and Thrust on its OpenMP device system); SCPACK_CHECK_BACKEND is a no-op without concepts.
+// Every compiler of the build is C++20, nvcc included (cmake/scpack_thrust.cmake), so the
+// concept is checked for OpenMP, Thrust on its OpenMP device system and Thrust on CUDA (the
+// Thrust test executables assert SCPACK_HAVE_BACKEND_CONCEPT). SCPACK_CHECK_BACKEND is a no-op
+// only for a consumer that compiles the headers without concepts.
 #if defined(__cpp_concepts) && __cpp_concepts >= 201907L
 #define SCPACK_HAVE_BACKEND_CONCEPT 1
 template <class B>
