@@ -396,74 +396,31 @@ void validate_settings(Settings const& s)
 {
     auto const& sc = s.scene;
     auto const& p = s.params;
-    auto const& f = p.policy;
     auto const pi = scpack::geometry::pi;
-    if (sc.n < 2) fail("scene.n", sc.n, "need at least 2 rods");
-    if (!(sc.alpha >= 0)) fail("scene.alpha", sc.alpha, "must be >= 0");
-    if (!(sc.d_small > 0)) fail("scene.d_small", sc.d_small, "must be > 0");
-    if (!(sc.d_large > 0)) fail("scene.d_large", sc.d_large, "must be > 0");
-    if (!(sc.large_fraction >= 0 && sc.large_fraction <= 1))
-        fail("scene.large_fraction", sc.large_fraction, "must be in [0, 1]");
-    if (!(sc.phi > 0 && sc.phi < 1)) fail("scene.phi", sc.phi, "must be in (0, 1)");
+    // The scene and the minimiser's knobs are checked by the library, the one statement of each
+    // range (init/random_packing.hpp, minimize/minimizer_params.hpp, the policies' Params); its
+    // messages name these config keys. The policy that does not run is checked without its
+    // bounds against run.dt: a run.dt fit for one policy must not be refused for the other's
+    // defaults. What follows is sc_jam's own: the box rule, files, backend, protocols.
+    try
+    {
+        scpack::init::validate(sc);
+        if (s.policy == FirePolicy::fire)
+        {
+            p.validate();
+            s.params_fire2.policy.validate_knobs();
+        }
+        else
+        {
+            s.params_fire2.validate();
+            p.policy.validate_knobs();
+        }
+    }
+    catch (scpack::Error const& e)
+    {
+        throw ConfigError(e.what());
+    }
     if (!(s.min_box_over_length >= 0)) fail("scene.min_box_over_length", s.min_box_over_length, "must be >= 0");
-    if (!(p.contact.k_n > 0)) fail("contact.k_n", p.contact.k_n, "must be > 0");
-    if (!(p.contact.c_n >= 0)) fail("contact.c_n", p.contact.c_n, "must be >= 0");
-    auto const rule = p.contact.near_parallel.rule;
-    double const th = p.contact.near_parallel.theta_thres;
-    if (rule == NearParallelRule::linear_theta || rule == NearParallelRule::smooth_theta)
-    {
-        if (!(th > 0 && th <= pi / 2)) fail("contact.theta_thres", th, "must be in (0, pi/2] radians for this rule");
-    }
-    else if (rule == NearParallelRule::lateral_miss)
-    {
-        if (!(th > 0)) fail("contact.theta_thres", th, "must be > 0 (a length) for lateral_miss");
-    }
-    else if (!(th >= 0))
-        fail("contact.theta_thres", th, "must be >= 0");
-    double const tp = p.contact.near_parallel.two_point_angle;
-    if (rule == NearParallelRule::two_point)
-    {
-        if (!(tp > 0 && tp <= pi / 2)) fail("contact.two_point_angle", tp, "must be in (0, pi/2] radians");
-        if (p.contact.c_n > 0)
-            fail("contact.c_n", p.contact.c_n,
-                 "must be 0 with near_parallel_rule two_point (no single contact point to damp)");
-    }
-    else if (!(tp >= 0))
-        fail("contact.two_point_angle", tp, "must be >= 0");
-    if (f.n_min < 0) fail("fire.n_min", f.n_min, "must be >= 0");
-    if (!(f.f_inc >= 1)) fail("fire.f_inc", f.f_inc, "must be >= 1");
-    if (!(f.f_dec > 0 && f.f_dec < 1)) fail("fire.f_dec", f.f_dec, "must be in (0, 1)");
-    if (!(f.alpha_start >= 0 && f.alpha_start < 1)) fail("fire.alpha_start", f.alpha_start, "must be in [0, 1)");
-    if (!(f.f_alpha > 0 && f.f_alpha <= 1)) fail("fire.f_alpha", f.f_alpha, "must be in (0, 1]");
-    auto const& f2 = s.params_fire2.policy;
-    if (f2.n_delay < 0) fail("fire2.n_delay", f2.n_delay, "must be >= 0");
-    if (!(f2.f_inc >= 1)) fail("fire2.f_inc", f2.f_inc, "must be >= 1");
-    if (!(f2.f_dec > 0 && f2.f_dec < 1)) fail("fire2.f_dec", f2.f_dec, "must be in (0, 1)");
-    if (!(f2.alpha_start >= 0 && f2.alpha_start < 1))
-        fail("fire2.alpha_start", f2.alpha_start, "must be in [0, 1)");
-    if (!(f2.f_alpha > 0 && f2.f_alpha <= 1)) fail("fire2.f_alpha", f2.f_alpha, "must be in (0, 1]");
-    if (!(p.dt > 0)) fail("run.dt", p.dt, "must be > 0");
-    // the time-step bounds against run.dt matter only to the policy that runs: a run.dt fit
-    // for one must not be refused for the other's defaults
-    if (s.policy == FirePolicy::fire && !(f.dt_max >= p.dt))
-        fail("fire.dt_max", f.dt_max, "must be >= run.dt = " + show(p.dt));
-    if (s.policy == FirePolicy::fire2 && !(f2.dt_max >= p.dt))
-        fail("fire2.dt_max", f2.dt_max, "must be >= run.dt = " + show(p.dt));
-    if (!(f2.dt_min > 0)) fail("fire2.dt_min", f2.dt_min, "must be > 0");
-    if (s.policy == FirePolicy::fire2 && !(f2.dt_min <= p.dt))
-        fail("fire2.dt_min", f2.dt_min, "must be <= run.dt = " + show(p.dt));
-    if (!(p.mass > 0)) fail("run.mass", p.mass, "must be > 0");
-    if (!(p.skin >= 0)) fail("run.skin", p.skin, "must be >= 0 (0: automatic)");
-    if (p.max_steps < 1) fail("run.max_steps", p.max_steps, "must be >= 1");
-    if (p.check_interval < 1) fail("run.check_interval", p.check_interval, "must be >= 1");
-    if (!(p.energy_rel_tol > 0)) fail("run.energy_rel_tol", p.energy_rel_tol, "must be > 0");
-    if (!(p.ekin_tol > 0)) fail("run.ekin_tol", p.ekin_tol, "must be > 0");
-    if (!(p.residual_tol > 0)) fail("run.residual_tol", p.residual_tol, "must be > 0");
-    if (!(p.energy_floor >= 0)) fail("run.energy_floor", p.energy_floor, "must be >= 0");
-    if (p.stall_checks < 1) fail("run.stall_checks", p.stall_checks, "must be >= 1");
-    if (!(p.dt_stall > 0 && p.dt_stall < 1)) fail("run.dt_stall", p.dt_stall, "must be in (0, 1)");
-    if (!(p.blowup_factor > 1)) fail("run.blowup_factor", p.blowup_factor, "must be > 1");
-    if (!(p.max_move > 0)) fail("run.max_move", p.max_move, "must be > 0");
     if (s.output_path.empty()) fail("output.path", s.output_path, "must not be empty");
     if (s.checkpoint_every_steps < 0) fail("checkpoint.every_steps", s.checkpoint_every_steps, "must be >= 0");
     if (s.checkpoint_every_steps % p.check_interval != 0)

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <algorithm>
 #include <cstdint>
-#include <sstream>
 #include <string>
 
 #include "scpack/core/error.hpp"
+#include "scpack/core/param_check.hpp"
 #include "scpack/packing.hpp"
 
 namespace scpack::init
@@ -44,19 +44,17 @@ class SplitMix64
     std::uint64_t state_;
 };
 
+// Every field; throws scpack::Error "<field> = <value>: <why>" with the field named as in
+// sc_jam's config (scene.*), which calls this too (core/param_check.hpp).
 inline void validate(RandomPackingSpec const& s)
 {
-    auto fail = [](std::string const& field, double v, std::string const& why) {
-        std::ostringstream os;
-        os << "scpack::init::random_packing: " << field << " = " << v << ": " << why;
-        throw Error(os.str());
-    };
-    if (s.n < 2) fail("n", s.n, "need at least 2 rods");
-    if (!(s.alpha >= 0) || !std::isfinite(s.alpha)) fail("alpha", s.alpha, "must be >= 0");
-    if (!(s.d_small > 0)) fail("d_small", s.d_small, "must be > 0");
-    if (!(s.d_large > 0)) fail("d_large", s.d_large, "must be > 0");
-    if (!(s.large_fraction >= 0 && s.large_fraction <= 1)) fail("large_fraction", s.large_fraction, "must be in [0, 1]");
-    if (!(s.phi > 0 && s.phi < 1)) fail("phi", s.phi, "must be in (0, 1)");
+    require_param(s.n >= 2, "scene.n", s.n, "need at least 2 rods");
+    require_param(s.alpha >= 0 && std::isfinite(s.alpha), "scene.alpha", s.alpha, "must be >= 0");
+    require_param(s.d_small > 0 && std::isfinite(s.d_small), "scene.d_small", s.d_small, "must be > 0");
+    require_param(s.d_large > 0 && std::isfinite(s.d_large), "scene.d_large", s.d_large, "must be > 0");
+    require_param(s.large_fraction >= 0 && s.large_fraction <= 1, "scene.large_fraction", s.large_fraction,
+                  "must be in [0, 1]");
+    require_param(s.phi > 0 && s.phi < 1, "scene.phi", s.phi, "must be in (0, 1)");
 }
 
 template <class Real = double> Packing<Real> random_packing(RandomPackingSpec const& s)

@@ -26,10 +26,15 @@ template <class Real> struct FireParams : FireSchedule<Real>
     int n_min = 5;                 // N_min: steps with P > 0 before dt grows (>= 0)
     Real alpha_start = Real(0.1);  // initial mixing alpha, in [0, 1)
 
-    void validate(Real run_dt) const
+    void validate_knobs() const
     {
         require_param(n_min >= 0, "fire.n_min", n_min, "must be >= 0");
-        this->validate_schedule("fire", alpha_start, run_dt);
+        this->validate_schedule("fire", alpha_start);
+    }
+    void validate(Real run_dt) const
+    {
+        validate_knobs();
+        this->validate_dt_max("fire", run_dt);
     }
 };
 

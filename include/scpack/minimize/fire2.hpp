@@ -28,11 +28,16 @@ template <class Real> struct Fire2Params : FireSchedule<Real>
     Real dt_min = Real(0.0004);    // smallest dt a cut leaves: 0.02 of the default run.dt,
                                    // in (0, run.dt]
 
-    void validate(Real run_dt) const
+    void validate_knobs() const
     {
         require_param(n_delay >= 0, "fire2.n_delay", n_delay, "must be >= 0");
-        this->validate_schedule("fire2", alpha_start, run_dt);
+        this->validate_schedule("fire2", alpha_start);
         require_param(dt_min > 0, "fire2.dt_min", dt_min, "must be > 0");
+    }
+    void validate(Real run_dt) const
+    {
+        validate_knobs();
+        this->validate_dt_max("fire2", run_dt);
         require_param(dt_min <= run_dt, "fire2.dt_min", dt_min, "must be <= run.dt = " + param_value(run_dt));
     }
 };

@@ -13,7 +13,7 @@
 #include "scpack/contact/harmonic_contact.hpp"
 #include "scpack/geometry/spherocylinder.hpp"
 #include "scpack/minimize/fire.hpp"
-#include "scpack/minimize/param_check.hpp"
+#include "scpack/core/param_check.hpp"
 
 namespace scpack::minimize
 {

@@ -12,7 +12,8 @@ template <class Real> struct PlainDynamics
 {
     struct Params
     {
-        void validate(Real) const {} // no knobs
+        void validate_knobs() const {} // no knobs
+        void validate(Real) const {}
     };
     static constexpr char const* name = "nve";
 

@@ -1,7 +1,9 @@
 #pragma once
 // What Minimizer<Backend, Real, Policy> asks of a minimiser policy (fire.hpp, fire2.hpp,
 // plain_dynamics.hpp):
-//   Params               its knobs, with validate(Real run_dt) (param_check.hpp's messages);
+//   Params               its knobs, with validate_knobs() (each knob's own range) and
+//                        validate(Real run_dt) (those and the bounds against run.dt;
+//                        core/param_check.hpp's messages);
 //   name                 its name in configs and files, also the config section of its knobs;
 //   Decide               a one-thread device functor, built as Decide{state, sums, params} and
 //                        run once per step after the step's reduction;
@@ -11,7 +13,7 @@
 
 #include "scpack/core/macros.hpp"
 #include "scpack/minimize/fire_state.hpp"
-#include "scpack/minimize/param_check.hpp"
+#include "scpack/core/param_check.hpp"
 
 namespace scpack::minimize
 {
@@ -50,13 +52,18 @@ template <class Real> struct FireSchedule
     Real dt_max = Real(0.2);  // largest time step (>= run.dt); 10 x the default run.dt, 0.5 is
                               // past stability (README)
 
-    void validate_schedule(std::string const& section, Real alpha_start, Real run_dt) const
+    // The knobs on their own (validate_knobs of a policy's Params)...
+    void validate_schedule(std::string const& section, Real alpha_start) const
     {
         require_param(f_inc >= 1, section + ".f_inc", f_inc, "must be >= 1");
         require_param(f_dec > 0 && f_dec < 1, section + ".f_dec", f_dec, "must be in (0, 1)");
         require_param(alpha_start >= 0 && alpha_start < 1, section + ".alpha_start", alpha_start,
                       "must be in [0, 1)");
         require_param(f_alpha > 0 && f_alpha <= 1, section + ".f_alpha", f_alpha, "must be in (0, 1]");
+    }
+    // ...and against the run's time step (validate(run_dt)).
+    void validate_dt_max(std::string const& section, Real run_dt) const
+    {
         require_param(dt_max >= run_dt, section + ".dt_max", dt_max, "must be >= run.dt = " + param_value(run_dt));
     }
 };

@@ -10,7 +10,7 @@
 
 #include "scpack/core/error.hpp"
 
-namespace scpack::minimize
+namespace scpack
 {
 
 template <class T> std::string param_value(T v)
@@ -32,4 +32,4 @@ template <class T, class Why> void require_param(bool ok, std::string const& fie
         throw Error(field + " = " + param_value(value) + ": " + why);
 }
 
-} // namespace scpack::minimize
+} // namespace scpack
