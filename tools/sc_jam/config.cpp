@@ -123,52 +123,53 @@ bool parse_policy(std::string const& s, FirePolicy& p)
     return false;
 }
 
-// FIRE 2.0's defaults are the policy's own (minimize/fire2.hpp: Guenole et al.'s values).
-scpack::minimize::Fire2Params<double> const kFire2Defaults{};
 
-#define REAL(SEC, NAME, DEF, DOC, FIELD)                                                                              \
-    Key{SEC, NAME, Type::real, json(DEF), DOC, [](Settings& s, json const& v) { s.FIELD = v.get<double>(); },       \
+#define REAL(SEC, NAME, DOC, FIELD)                                                                              \
+    Key{SEC, NAME, Type::real, json(), DOC, [](Settings& s, json const& v) { s.FIELD = v.get<double>(); },       \
         [](Settings const& s) { return json(double(s.FIELD)); }}
-#define INT(SEC, NAME, DEF, DOC, FIELD)                                                                               \
-    Key{SEC, NAME, Type::integer, json(DEF), DOC,                                                                     \
+#define INT(SEC, NAME, DOC, FIELD)                                                                               \
+    Key{SEC, NAME, Type::integer, json(), DOC,                                                                     \
         [](Settings& s, json const& v) { s.FIELD = static_cast<decltype(s.FIELD)>(v.get<long long>()); },           \
         [](Settings const& s) { return json(static_cast<long long>(s.FIELD)); }}
 // A field of MinimizeParams that both policies share (FIELD relative to it): set in both.
-#define PREAL(SEC, NAME, DEF, DOC, FIELD)                                                                             \
-    Key{SEC, NAME, Type::real, json(DEF), DOC,                                                                        \
+#define PREAL(SEC, NAME, DOC, FIELD)                                                                             \
+    Key{SEC, NAME, Type::real, json(), DOC,                                                                        \
         [](Settings& s, json const& v) {                                                                              \
             s.set_params([&](auto& p) { p.FIELD = static_cast<decltype(p.FIELD)>(v.get<double>()); });             \
         },                                                                                                            \
         [](Settings const& s) { return json(double(s.params.FIELD)); }}
-#define PINT(SEC, NAME, DEF, DOC, FIELD)                                                                              \
-    Key{SEC, NAME, Type::integer, json(DEF), DOC,                                                                     \
+#define PINT(SEC, NAME, DOC, FIELD)                                                                              \
+    Key{SEC, NAME, Type::integer, json(), DOC,                                                                     \
         [](Settings& s, json const& v) {                                                                              \
             s.set_params([&](auto& p) { p.FIELD = static_cast<decltype(p.FIELD)>(v.get<long long>()); });          \
         },                                                                                                            \
         [](Settings const& s) { return json(static_cast<long long>(s.params.FIELD)); }}
 
+// The config's keys. A key's default is the value a default Settings holds (settings.hpp:
+// the library's structs, and sc_jam's own choices set there), so no default is written twice.
 std::vector<Key> const& keys()
 {
-    static std::vector<Key> const k = {
+    static std::vector<Key> const k = [] {
+    std::vector<Key> v = {
         // --- scene ---------------------------------------------------------------------------
-        INT("scene", "n", 512, "number of rods N (>= 2)", scene.n),
-        REAL("scene", "alpha", 4.0, "aspect ratio alpha = l/d, the same for both species (>= 0; 0: spheres)", scene.alpha),
-        REAL("scene", "d_small", 1.0, "cap diameter of the first species (> 0)", scene.d_small),
-        REAL("scene", "d_large", 1.4, "cap diameter of the second species (> 0)", scene.d_large),
-        REAL("scene", "large_fraction", 0.5, "number fraction of the second species, in [0, 1]", scene.large_fraction),
-        REAL("scene", "phi", 0.65, "target volume fraction of the random start, in (0, 1); sets the cubic box edge",
+        INT("scene", "n", "number of rods N (>= 2)", scene.n),
+        REAL("scene", "alpha", "aspect ratio alpha = l/d, the same for both species (>= 0; 0: spheres)", scene.alpha),
+        REAL("scene", "d_small", "cap diameter of the first species (> 0)", scene.d_small),
+        REAL("scene", "d_large", "cap diameter of the second species (> 0)", scene.d_large),
+        REAL("scene", "large_fraction", "number fraction of the second species, in [0, 1]", scene.large_fraction),
+        REAL("scene", "phi", "target volume fraction of the random start, in (0, 1); sets the cubic box edge",
              scene.phi),
-        Key{"scene", "seed", Type::integer, json(1), "seed of the random start (integer >= 0, recorded)",
+        Key{"scene", "seed", Type::integer, json(), "seed of the random start (integer >= 0, recorded)",
             [](Settings& s, json const& v) { s.scene.seed = v.get<std::uint64_t>(); },
             [](Settings const& s) { return json(s.scene.seed); }},
-        REAL("scene", "min_box_over_length", 3.0,
+        REAL("scene", "min_box_over_length",
              "the paper's finite-size rule: box edge >= this times the longest cylinder length l_max; lower it to "
              "relax (the minimum-image limit edge/2 > l_max + d_max + skin is always enforced)",
              min_box_over_length),
         // --- contact -------------------------------------------------------------------------
-        PREAL("contact", "k_n", 1.0, "normal spring constant (> 0)", contact.k_n),
-        PREAL("contact", "c_n", 0.0, "normal damping (>= 0)", contact.c_n),
-        Key{"contact", "near_parallel_rule", Type::string, json("linear_theta"),
+        PREAL("contact", "k_n", "normal spring constant (> 0)", contact.k_n),
+        PREAL("contact", "c_n", "normal damping (>= 0)", contact.c_n),
+        Key{"contact", "near_parallel_rule", Type::string, json(),
             "near-parallel contact rule: exact | linear_theta (the paper's blend) | smooth_theta (C1 weight) | "
             "lateral_miss (threshold on (l/2) sin theta) | two_point (conservative: the energy blended towards the "
             "ends of the projected overlap, parameter contact.two_point_angle)",
@@ -180,16 +181,16 @@ std::vector<Key> const& keys()
                 s.set_params([&](auto& p) { p.contact.near_parallel.rule = r; });
             },
             [](Settings const& s) { return json(rule_name(s.params.contact.near_parallel.rule)); }},
-        PREAL("contact", "theta_thres", 0.1,
+        PREAL("contact", "theta_thres",
               "threshold of the near-parallel rule: radians for *_theta rules (in (0, pi/2]), a length for "
               "lateral_miss (> 0); ignored by exact and two_point",
               contact.near_parallel.theta_thres),
-        PREAL("contact", "two_point_angle", 0.1,
+        PREAL("contact", "two_point_angle",
               "two_point only: the angle theta (radians, in (0, pi/2]) below which the energy moves from the exact "
               "overlap towards the overlaps at the two ends of the projected overlap interval",
               contact.near_parallel.two_point_angle),
         // --- fire ----------------------------------------------------------------------------
-        Key{"fire", "policy", Type::string, json("fire"),
+        Key{"fire", "policy", Type::string, json(),
             "minimiser: fire (FIRE, tuned by the fire.* keys) | fire2 (FIRE 2.0, Guenole et al. 2020, tuned by "
             "the fire2.* keys)",
             [](Settings& s, json const& v) {
@@ -197,97 +198,102 @@ std::vector<Key> const& keys()
                     throw ConfigError("fire.policy = \"" + v.get<std::string>() + "\": must be one of fire, fire2");
             },
             [](Settings const& s) { return json(policy_name(s.policy)); }},
-        INT("fire", "n_min", 5, "FIRE N_min: steps with P > 0 before dt grows (>= 0)", params.policy.n_min),
-        REAL("fire", "f_inc", 1.1, "FIRE dt growth factor (>= 1)", params.policy.f_inc),
-        REAL("fire", "f_dec", 0.5, "FIRE dt cut on P <= 0, in (0, 1)", params.policy.f_dec),
-        REAL("fire", "alpha_start", 0.1, "FIRE initial mixing alpha, in [0, 1)", params.policy.alpha_start),
-        REAL("fire", "f_alpha", 0.99, "FIRE alpha decay factor, in (0, 1]", params.policy.f_alpha),
-        REAL("fire", "dt_max", 0.2, "FIRE largest time step (>= run.dt)", params.policy.dt_max),
+        INT("fire", "n_min", "FIRE N_min: steps with P > 0 before dt grows (>= 0)", params.policy.n_min),
+        REAL("fire", "f_inc", "FIRE dt growth factor (>= 1)", params.policy.f_inc),
+        REAL("fire", "f_dec", "FIRE dt cut on P <= 0, in (0, 1)", params.policy.f_dec),
+        REAL("fire", "alpha_start", "FIRE initial mixing alpha, in [0, 1)", params.policy.alpha_start),
+        REAL("fire", "f_alpha", "FIRE alpha decay factor, in (0, 1]", params.policy.f_alpha),
+        REAL("fire", "dt_max", "FIRE largest time step (>= run.dt)", params.policy.dt_max),
         // --- fire2 (fire.policy = fire2) -----------------------------------------------------
-        INT("fire2", "n_delay", kFire2Defaults.n_delay,
+        INT("fire2", "n_delay",
             "FIRE 2.0 N_delay: steps with P > 0 before dt grows, and first steps without dt cuts (>= 0)",
             params_fire2.policy.n_delay),
-        REAL("fire2", "f_inc", kFire2Defaults.f_inc, "FIRE 2.0 dt growth factor (>= 1)", params_fire2.policy.f_inc),
-        REAL("fire2", "f_dec", kFire2Defaults.f_dec, "FIRE 2.0 dt cut on P <= 0, in (0, 1)", params_fire2.policy.f_dec),
-        REAL("fire2", "alpha_start", kFire2Defaults.alpha_start, "FIRE 2.0 initial mixing alpha, in [0, 1)",
+        REAL("fire2", "f_inc", "FIRE 2.0 dt growth factor (>= 1)", params_fire2.policy.f_inc),
+        REAL("fire2", "f_dec", "FIRE 2.0 dt cut on P <= 0, in (0, 1)", params_fire2.policy.f_dec),
+        REAL("fire2", "alpha_start", "FIRE 2.0 initial mixing alpha, in [0, 1)",
              params_fire2.policy.alpha_start),
-        REAL("fire2", "f_alpha", kFire2Defaults.f_alpha, "FIRE 2.0 alpha decay factor, in (0, 1]",
+        REAL("fire2", "f_alpha", "FIRE 2.0 alpha decay factor, in (0, 1]",
              params_fire2.policy.f_alpha),
-        REAL("fire2", "dt_max", kFire2Defaults.dt_max, "FIRE 2.0 largest time step (>= run.dt)",
+        REAL("fire2", "dt_max", "FIRE 2.0 largest time step (>= run.dt)",
              params_fire2.policy.dt_max),
-        REAL("fire2", "dt_min", kFire2Defaults.dt_min,
+        REAL("fire2", "dt_min",
              "FIRE 2.0 smallest time step a cut leaves (the paper's 0.02 run.dt), in (0, run.dt]",
              params_fire2.policy.dt_min),
         // --- run -----------------------------------------------------------------------------
-        PREAL("run", "dt", 0.02, "initial time step, units of sqrt(m/k_n) (> 0)", dt),
-        PREAL("run", "mass", 1.0, "mass of every rod (> 0)", mass),
-        PREAL("run", "skin", 0.0, "Verlet-list skin, units of length (>= 0; 0 = automatic: 0.8 where the box allows it, else 0.3)", skin),
-        PINT("run", "max_steps", 2000000, "step cap; reaching it ends as not_converged (>= 1)", max_steps),
-        PINT("run", "check_interval", 500, "steps between host checks = the stopping-rule window (>= 1)",
+        PREAL("run", "dt", "initial time step, units of sqrt(m/k_n) (> 0)", dt),
+        PREAL("run", "mass", "mass of every rod (> 0)", mass),
+        PREAL("run", "skin", "Verlet-list skin, units of length (>= 0; 0 = automatic: 0.8 where the box allows it, else 0.3)", skin),
+        PINT("run", "max_steps", "step cap; reaching it ends as not_converged (>= 1)", max_steps),
+        PINT("run", "check_interval", "steps between host checks = the stopping-rule window (>= 1)",
              check_interval),
-        PREAL("run", "energy_rel_tol", 1e-6, "paper's rule: relative change of E over a window below this (> 0)",
+        PREAL("run", "energy_rel_tol", "paper's rule: relative change of E over a window below this (> 0)",
               energy_rel_tol),
-        PREAL("run", "ekin_tol", 1e-12, "paper's rule: E_kin/N below this (> 0)", ekin_tol),
-        PREAL("run", "residual_tol", 1e-3,
+        PREAL("run", "ekin_tol", "paper's rule: E_kin/N below this (> 0)", ekin_tol),
+        PREAL("run", "residual_tol",
               "max|F| and max|tau| relative to the mean contact force (times the mean half-length) below this (> 0)",
               residual_tol),
-        PREAL("run", "energy_floor", 1e-16, "E/N below this ends as unjammed (>= 0)", energy_floor),
-        PINT("run", "stall_checks", 40, "windows meeting the paper's rule but not the residuals before stalled (>= 1)",
+        PREAL("run", "energy_floor", "E/N below this ends as unjammed (>= 0)", energy_floor),
+        PINT("run", "stall_checks", "windows meeting the paper's rule but not the residuals before stalled (>= 1)",
              stall_checks),
-        PREAL("run", "dt_stall", 1e-6, "FIRE dt below this times run.dt ends as stalled, in (0, 1)", dt_stall),
-        PREAL("run", "blowup_factor", 1e3, "E above this times its start ends as diverged (> 1)", blowup_factor),
-        PREAL("run", "max_move", 1.0,
+        PREAL("run", "dt_stall", "FIRE dt below this times run.dt ends as stalled, in (0, 1)", dt_stall),
+        PREAL("run", "blowup_factor", "E above this times its start ends as diverged (> 1)", blowup_factor),
+        PREAL("run", "max_move",
               "a rod moving more than this times the smallest diameter in one step ends as diverged "
               "(the time step is far too large) (> 0)",
               max_move),
         // --- output --------------------------------------------------------------------------
-        Key{"output", "path", Type::string, json("packing.h5"), "HDF5 file of the packing (--output overrides)",
+        Key{"output", "path", Type::string, json(), "HDF5 file of the packing (--output overrides)",
             [](Settings& s, json const& v) { s.output_path = v.get<std::string>(); },
             [](Settings const& s) { return json(s.output_path); }},
         // --- checkpoint ----------------------------------------------------------------------
-        Key{"checkpoint", "path", Type::string, json(""), "checkpoint file; empty: <output.path>.ckpt",
+        Key{"checkpoint", "path", Type::string, json(), "checkpoint file; empty: <output.path>.ckpt",
             [](Settings& s, json const& v) { s.checkpoint_path = v.get<std::string>(); },
             [](Settings const& s) { return json(s.checkpoint_path); }},
-        INT("checkpoint", "every_steps", 10000,
+        INT("checkpoint", "every_steps",
             "checkpoint boundary every this many steps, a multiple of run.check_interval; 0: none. Results do "
             "not depend on it (resume is bit-exact)",
             checkpoint_every_steps),
-        REAL("checkpoint", "every_seconds", 0.0,
+        REAL("checkpoint", "every_seconds",
              "if > 0, a boundary writes the file only when this many seconds passed since the last write (>= 0)",
              checkpoint_every_seconds),
-        Key{"checkpoint", "keep", Type::boolean, json(false), "keep the checkpoint file after a finished run",
+        Key{"checkpoint", "keep", Type::boolean, json(), "keep the checkpoint file after a finished run",
             [](Settings& s, json const& v) { s.checkpoint_keep = v.get<bool>(); },
             [](Settings const& s) { return json(s.checkpoint_keep); }},
         // --- execution -----------------------------------------------------------------------
-        Key{"execution", "backend", Type::string, json("omp"), "backend (--backend overrides)",
+        Key{"execution", "backend", Type::string, json(), "backend (--backend overrides)",
             [](Settings& s, json const& v) { s.backend = v.get<std::string>(); },
             [](Settings const& s) { return json(s.backend); }},
-        INT("execution", "threads", 0,
+        INT("execution", "threads",
             "OpenMP threads of the omp and thrust-omp backends (>= 0; 0: OMP_NUM_THREADS, else the core count; "
             "--threads overrides)",
             threads),
         // --- protocol (docs/moduli.md) -------------------------------------------------------
-        Key{"protocol", "run", Type::string, json(""),
+        Key{"protocol", "run", Type::string, json(),
             "quasistatic protocols after the jam, comma-separated: bulk (K, K_s) and/or shear (mu, mu_s); empty: "
             "none (--protocol overrides)",
             [](Settings& s, json const& v) { s.protocol.run = parse_protocols(v.get<std::string>(), "protocol.run"); },
             [](Settings const& s) { return json(protocols_string(s.protocol.run)); }},
-        INT("protocol", "steps", 8, "strain steps per protocol (>= 1)", protocol.steps),
-        REAL("protocol", "dgamma", 1e-5, "strain per step: dV/V = -dgamma (bulk), x += dgamma y (shear), in (0, 0.01]",
+        INT("protocol", "steps", "strain steps per protocol (>= 1)", protocol.steps),
+        REAL("protocol", "dgamma", "strain per step: dV/V = -dgamma (bulk), x += dgamma y (shear), in (0, 0.01]",
              protocol.dgamma),
-        REAL("protocol", "residual_tol", 1e-6,
+        REAL("protocol", "residual_tol",
              "each step's minimisation ends when max|F| and max|tau| are below this times the mean contact force "
              "(times the mean half-length); the stress error must stay well below K dgamma (docs/moduli.md), in "
              "[1.5e-8, 1e-2]",
              protocol.residual_tol),
-        Key{"protocol", "both_signs", Type::boolean, json(false),
+        Key{"protocol", "both_signs", Type::boolean, json(),
             "also strain by -dgamma from the same start and fit both branches (the central estimate)",
             [](Settings& s, json const& v) { s.protocol.both_signs = v.get<bool>(); },
             [](Settings const& s) { return json(s.protocol.both_signs); }},
-        INT("protocol", "max_steps_per_step", 100000,
+        INT("protocol", "max_steps_per_step",
             "FIRE step cap of each step's minimisation; a step reaching it is recorded not_converged (>= 1)",
             protocol.max_steps_per_step),
     };
+    Settings const defaults{};
+    for (auto& key : v)
+        key.def = key.get(defaults);
+    return v;
+    }();
     return k;
 }
 

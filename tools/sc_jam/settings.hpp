@@ -27,12 +27,24 @@ enum class FirePolicy
     fire2
 };
 
+// sc_jam's default scene (a config without a scene section): N 512, alpha 4, phi 0.65, the
+// library's bidisperse mixture (d 1 and 1.4, half each) and seed 1.
+inline scpack::init::RandomPackingSpec default_scene()
+{
+    scpack::init::RandomPackingSpec s{};
+    s.n = 512;
+    s.phi = 0.65;
+    return s;
+}
+
 // Every setting of one run, resolved (defaults filled in) and validated.
 struct Settings
 {
     using Fire2MinimizeParams = scpack::minimize::MinimizeParams<double, scpack::minimize::Fire2<double>>;
 
-    scpack::init::RandomPackingSpec scene{};
+    // The defaults of every config key (config.cpp reads them from a default Settings): the
+    // library's own, except the choices below that are sc_jam's.
+    scpack::init::RandomPackingSpec scene = default_scene(); // the built-in default scene
     double min_box_over_length = 3.0;
     FirePolicy policy = FirePolicy::fire;
     scpack::minimize::MinimizeParams<double> params{}; // FIRE's; the reference for the shared fields
@@ -41,7 +53,7 @@ struct Settings
     Fire2MinimizeParams params_fire2{};
     std::string output_path = "packing.h5";
     std::string checkpoint_path;          // empty: "<output>.ckpt"
-    long long checkpoint_every_steps = 0; // 0: no checkpoints
+    long long checkpoint_every_steps = 10000; // 0: no checkpoints
     double checkpoint_every_seconds = 0;  // 0: every boundary is written
     bool checkpoint_keep = false;
     std::string backend = "omp";
