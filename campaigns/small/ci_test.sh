@@ -13,11 +13,8 @@ set -euo pipefail
 if [ $# -lt 2 ]; then echo "usage: $0 SC_JAM SC_ANALYZE [WORKDIR]" >&2; exit 2; fi
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
-py="$repo/.venv/bin/python"
-if [ ! -x "$py" ] || ! "$py" -c 'import signac, flow, h5py, matplotlib, numpy' 2>/dev/null; then
-  echo "ci_test: SKIP: $py with signac, signac-flow, h5py, matplotlib, numpy is missing (run scripts/bootstrap.sh)"
-  exit 77
-fi
+. "$repo/tests/tools/venv_python.sh"
+require_venv ci_test signac flow h5py matplotlib numpy
 export SCPACK_SC_JAM="$(realpath "$1")"
 sc_analyze="$(realpath "$2")"
 export SCPACK_THREADS=1 SCPACK_JAM_TIMEOUT="${SCPACK_JAM_TIMEOUT:-120}"

@@ -12,11 +12,8 @@ set -euo pipefail
 if [ $# -lt 2 ]; then echo "usage: $0 SC_JAM WORKDIR" >&2; exit 2; fi
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
-py="$repo/.venv/bin/python"
-if [ ! -x "$py" ] || ! "$py" -c 'import h5py, numpy, scpack' 2>/dev/null; then
-  echo "python_bindings: SKIP: $py with scpack, h5py, numpy is missing (run scripts/bootstrap.sh)"
-  exit 77
-fi
+. "$repo/tests/tools/venv_python.sh"
+require_venv python_bindings h5py numpy scpack
 if ! "$py" -c 'import scpack, sys; sys.exit(not scpack.have_core())' 2>/dev/null; then
   echo "python_bindings: SKIP: scpack._core is not built (pybind11 was not found when the tools were built)"
   exit 77

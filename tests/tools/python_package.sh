@@ -11,11 +11,8 @@ set -euo pipefail
 if [ $# -lt 2 ]; then echo "usage: $0 SC_JAM WORKDIR [SC_ANALYZE]" >&2; exit 2; fi
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
-py="$repo/.venv/bin/python"
-if [ ! -x "$py" ] || ! "$py" -c 'import scpack, gsd.hoomd, ovito, h5py, numpy, matplotlib' 2>/dev/null; then
-  echo "python_package: SKIP: $py with scpack, gsd, ovito, h5py, numpy, matplotlib is missing (run scripts/bootstrap.sh)"
-  exit 77
-fi
+. "$repo/tests/tools/venv_python.sh"
+require_venv python_package scpack gsd.hoomd ovito h5py numpy matplotlib
 if ! "$py" -c 'import ctypes; ctypes.CDLL("libvulkan.so.1")' 2>/dev/null; then
   echo "python_package: SKIP: no Vulkan loader (libvulkan.so.1), which OVITO needs to render (apt-get install libvulkan1 mesa-vulkan-drivers)"
   exit 77

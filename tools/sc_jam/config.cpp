@@ -62,18 +62,6 @@ struct Key
 
 char const* rule_name(NearParallelRule r) { return scpack::geometry::to_string(r); }
 
-bool parse_rule(std::string const& s, NearParallelRule& r)
-{
-    for (NearParallelRule c : {NearParallelRule::exact, NearParallelRule::linear_theta, NearParallelRule::smooth_theta,
-                               NearParallelRule::lateral_miss, NearParallelRule::two_point})
-        if (s == rule_name(c))
-        {
-            r = c;
-            return true;
-        }
-    return false;
-}
-
 // protocol.run: "bulk", "shear" or both, comma-separated, each once ("" none).
 std::string protocols_string(std::vector<scpack::box::Deformation> const& v)
 {
@@ -175,9 +163,9 @@ std::vector<Key> const& keys()
             "ends of the projected overlap, parameter contact.two_point_angle)",
             [](Settings& s, json const& v) {
                 NearParallelRule r{};
-                if (!parse_rule(v.get<std::string>(), r))
+                if (!scpack::geometry::from_string(v.get<std::string>(), r))
                     throw ConfigError("contact.near_parallel_rule = \"" + v.get<std::string>() +
-                                      "\": must be one of exact, linear_theta, smooth_theta, lateral_miss, two_point");
+                                      "\": must be one of " + scpack::geometry::near_parallel_rule_names());
                 s.set_params([&](auto& p) { p.contact.near_parallel.rule = r; });
             },
             [](Settings const& s) { return json(rule_name(s.params.contact.near_parallel.rule)); }},

@@ -5,7 +5,8 @@
 //                                 the contact as i sees it; false when the rods do not touch
 //   static void describe(params, PairContact& c)   overlap, magnitude, normal for the records
 // (contact/location_rules.hpp, contact/two_point_rule.hpp). A new near-parallel rule: its file
-// here in contact/ and one entry in PairRules (and its NearParallelRule value and name).
+// here in contact/ and one entry in PairRules (and its NearParallelRule value, named in
+// geometry/near_parallel_rule_name.hpp: to_string and kNearParallelRules).
 
 #include "scpack/contact/location_rules.hpp"
 #include "scpack/contact/two_point_rule.hpp"

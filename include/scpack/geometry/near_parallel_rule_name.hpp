@@ -2,6 +2,9 @@
 // The name of each near-parallel rule in configs, files and messages: one spelling for every
 // reader and writer (sc_jam's config and output, the Python records).
 
+#include <string>
+#include <string_view>
+
 #include "scpack/geometry/segment_distance.hpp"
 
 namespace scpack::geometry
@@ -18,6 +21,32 @@ inline constexpr char const* to_string(NearParallelRule r)
     case NearParallelRule::two_point: return "two_point";
     }
     return "?";
+}
+
+// Every rule, in the enum's order: what readers accept and what their messages list.
+inline constexpr NearParallelRule kNearParallelRules[] = {NearParallelRule::exact, NearParallelRule::linear_theta,
+                                                          NearParallelRule::smooth_theta,
+                                                          NearParallelRule::lateral_miss, NearParallelRule::two_point};
+
+// The rule named `name` (to_string's spelling); false if none is.
+inline bool from_string(std::string_view name, NearParallelRule& r)
+{
+    for (NearParallelRule c : kNearParallelRules)
+        if (name == to_string(c))
+        {
+            r = c;
+            return true;
+        }
+    return false;
+}
+
+// "exact, linear_theta, ...": the names for a message.
+inline std::string near_parallel_rule_names()
+{
+    std::string out;
+    for (NearParallelRule c : kNearParallelRules)
+        out += (out.empty() ? "" : ", ") + std::string(to_string(c));
+    return out;
 }
 
 } // namespace scpack::geometry
