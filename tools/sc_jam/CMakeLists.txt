@@ -15,7 +15,7 @@ endif()
 # Everything but main(): the config (JSON), the HDF5 files, the backend registry and one
 # translation unit per backend (run_<name>.cpp/.cu, which see only settings.hpp, run.hpp and
 # scpack). Add a backend: its run_<name> source here and SCJAM_HAVE_<NAME>=1 on backends.cpp.
-add_library(sc_jam_front STATIC config.cpp output.cpp input.cpp response_io.cpp backends.cpp run_omp.cpp)
+add_library(sc_jam_front STATIC config.cpp config_keys.cpp config_checks.cpp output.cpp input.cpp response_io.cpp backends.cpp run_omp.cpp)
 target_include_directories(sc_jam_front PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 include(${PROJECT_SOURCE_DIR}/cmake/scpack_eigen.cmake) # the modulus fits (response_io.cpp)
 target_link_libraries(sc_jam_front PUBLIC scpack::scpack scpack_eigen ${HDF5_C_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
@@ -38,7 +38,7 @@ if(TARGET scpack_thrust_cuda)
   set_property(SOURCE backends.cpp APPEND PROPERTY COMPILE_DEFINITIONS SCJAM_HAVE_CUDA=1)
 endif()
 
-add_executable(sc_jam main.cpp)
+add_executable(sc_jam main.cpp signals.cpp summary.cpp)
 target_link_libraries(sc_jam PRIVATE sc_jam_front scpack::scpack nlohmann_json::nlohmann_json)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sc_jam PRIVATE CLI11::CLI11)

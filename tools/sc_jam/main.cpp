@@ -40,6 +40,8 @@
 #include "input.hpp"
 #include "output.hpp"
 #include "response_io.hpp"
+#include "signals.hpp"
+#include "summary.hpp"
 #include "scpack/core/error.hpp"
 
 namespace
@@ -55,140 +57,6 @@ std::string read_text(std::string const& path)
     std::ostringstream os;
     os << in.rdbuf();
     return os.str();
-}
-
-std::string fmt(double v, int prec = 6)
-{
-    char b[64];
-    std::snprintf(b, sizeof b, "%.*g", prec, v == 0 ? 0.0 : v); // never "-0"
-    return b;
-}
-
-// Steps of a response that did not converge (their stresses carry the minimiser's error).
-long long unconverged_steps(Response const& r)
-{
-    long long n = 0;
-    for (auto const& s : r.series)
-        for (auto const& st : s.steps)
-            n += st.status != scpack::minimize::Status::converged;
-    return n;
-}
-
-nlohmann::json response_json(Response const& r)
-{
-    nlohmann::json j = nlohmann::json::object();
-    for (auto const& s : r.series)
-    {
-        auto const f = fit_series(s);
-        bool const bulk = s.kind == scpack::box::Deformation::bulk;
-        std::string const m = bulk ? "K" : "mu";
-        long long bad = 0;
-        for (auto const& st : s.steps)
-            bad += st.status != scpack::minimize::Status::converged;
-        auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-        j[scpack::box::to_string(s.kind)] = {{m, num(f.modulus)},         {m + "_err", num(f.modulus_err)},
-                                             {m + "_s", num(f.side)},     {m + "_s_err", num(f.side_err)},
-                                             {"r2", num(f.r2)},           {"n_fit", f.n_fit},
-                                             {"rearranged", f.first_rearranged}, {"unconverged_steps", bad},
-                                             {"fire_steps", s.fire_steps}, {"wall_seconds", s.wall_seconds}};
-    }
-    return j;
-}
-
-void print_response(Response const& r)
-{
-    for (auto const& s : r.series)
-    {
-        auto const f = fit_series(s);
-        bool const bulk = s.kind == scpack::box::Deformation::bulk;
-        std::cout << "  " << scpack::box::to_string(s.kind) << ": " << (bulk ? "K " : "mu ") << fmt(f.modulus, 5)
-                  << " +- " << fmt(f.modulus_err, 2) << ", " << (bulk ? "K_s " : "mu_s ") << fmt(f.side, 5) << " +- "
-                  << fmt(f.side_err, 2) << " (" << f.note << "; R^2 " << fmt(f.r2, 8) << "; " << s.fire_steps
-                  << " FIRE steps, " << fmt(s.wall_seconds, 3) << " s)\n";
-    }
-    if (long long const bad = unconverged_steps(r))
-        std::cout << "  warning: " << bad << " protocol step(s) did not converge to protocol.residual_tol; their "
-                  << "stresses carry the minimiser's error (docs/moduli.md: far above jamming a step can need "
-                  << "more than protocol.max_steps_per_step, and the linear_theta rule can floor above the tolerance)\n";
-}
-
-// libgomp spins 300,000 rounds (~3 ms) at every barrier before it sleeps. A run is thousands
-// of tiny parallel regions per second, so runs that share cores (two runs, or one beside a
-// compiler) take each other's cores for whole time slices: 30-100x slower. 1000 rounds
-// (~10 us) still catch the next region of a step; measured, it keeps a lone run within 1.3x of
-// the full spin and runs that share cores within 1.3x of never spinning, which costs a lone
-// run 2.2-2.7x (README, "sc_jam"). libgomp reads the setting once, as it loads, before main
-// (setenv here is too late), so sc_jam runs itself again, once, unless the caller chose.
-void bound_openmp_spinning(char** argv)
-{
-    if (std::getenv("GOMP_SPINCOUNT") || std::getenv("OMP_WAIT_POLICY"))
-        return;
-    ::setenv("GOMP_SPINCOUNT", "1000", 1);
-    ::execv("/proc/self/exe", argv);
-    // no /proc: go on with the runtime's default
-}
-
-// SIGINT and SIGTERM: the handler only records the signal; the run stops at its next safe
-// point (settings.hpp, interrupt_signal). SA_RESTART: system calls it lands in go on.
-extern "C" void on_interrupt(int sig)
-{
-    if (!interrupt_signal)
-        interrupt_signal = sig;
-}
-
-void install_interrupt_handlers()
-{
-    for (int const sig : {SIGINT, SIGTERM})
-    {
-        struct sigaction old{};
-        if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN)
-            continue; // ignored by whoever started us (a script's background job ignores SIGINT)
-        struct sigaction sa{};
-        sa.sa_handler = on_interrupt;
-        ::sigemptyset(&sa.sa_mask);
-        ::sigaddset(&sa.sa_mask, SIGINT);
-        ::sigaddset(&sa.sa_mask, SIGTERM);
-        sa.sa_flags = SA_RESTART;
-        ::sigaction(sig, &sa, nullptr);
-    }
-}
-
-// SIGINT and SIGTERM held in this thread while a file is written (a checkpoint, the output):
-// no signal lands in the middle of a write; one that arrives waits (or is taken by another
-// thread, whose handler only records it) and counts at the next safe point.
-class HoldSignals
-{
-  public:
-    HoldSignals()
-    {
-        sigset_t set;
-        ::sigemptyset(&set);
-        ::sigaddset(&set, SIGINT);
-        ::sigaddset(&set, SIGTERM);
-        ::pthread_sigmask(SIG_BLOCK, &set, &old_);
-    }
-    ~HoldSignals() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
-    HoldSignals(HoldSignals const&) = delete;
-    HoldSignals& operator=(HoldSignals const&) = delete;
-
-  private:
-    sigset_t old_;
-};
-
-char const* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
-
-// The line for a signal that came after the last safe point: the file is written anyway.
-void note_late_signal(char const* what)
-{
-    if (int const sig = interrupt_signal)
-        std::cerr << "sc_jam: " << signal_name(sig) << " arrived after " << what
-                  << "; the finished result is written\n";
-}
-
-void report_protocols_interrupted(Interrupted const& e)
-{
-    std::cerr << "sc_jam: interrupted by " << signal_name(e.signal)
-              << " during the protocols; nothing written (the protocols keep no checkpoint: run them again)\n";
 }
 
 // sc_jam --from: the protocols on a packing file, written as a copy of it with /response.
@@ -222,19 +90,8 @@ int respond_from(PackingFile const& in, std::string const& from, Settings const&
     }
     note_late_signal("the protocols");
     bool const ok = unconverged_steps(r) == 0;
-    if (json_summary)
-        std::cout << nlohmann::json{{"from", from}, {"output", s.output_path}, {"response", response_json(r)},
-                                    {"backend", r.backend_name}, {"threads", r.threads},
-                                    {"wall_seconds", r.wall_seconds}}
-                         .dump()
-                  << "\n";
-    else if (!quiet)
-    {
-        std::cout << "sc_jam: protocols on " << from << " (" << r.backend_name << ", " << r.device << ", "
-                  << fmt(r.wall_seconds, 3) << " s)\n";
-        print_response(r);
-        std::cout << "  written " << s.output_path << "\n";
-    }
+    if (json_summary || !quiet)
+        print_response_summary(r, from, s.output_path, json_summary);
     return ok ? 0 : 3;
 }
 
@@ -508,55 +365,7 @@ int main(int argc, char** argv)
     }
     note_late_signal(respond ? "the protocols" : "the jam's last check window");
     bool const converged = r.status == scpack::minimize::Status::converged && unconverged_steps(response) == 0;
-    auto const& ob = o.obs;
-    if (json_summary)
-    {
-        nlohmann::json j = {{"status", scpack::minimize::to_string(r.status)},
-                            {"message", r.message},
-                            {"output", s.output_path},
-                            {"steps", r.steps},
-                            {"N", ob.n},
-                            {"N_c", ob.contacts},
-                            {"N_r", ob.rattlers},
-                            {"z", ob.z},
-                            {"z_e", ob.z_e},
-                            {"z_s", ob.z_s},
-                            {"f", ob.f},
-                            {"z_c", ob.z_c},
-                            {"dz", ob.dz},
-                            {"p", ob.p},
-                            {"p_s", ob.p_s},
-                            {"sigma", ob.sigma},
-                            {"E_per_N", ob.energy_per_particle},
-                            {"E_per_N_exact", o.obs_exact.energy_per_particle},
-                            {"phi", ob.phi},
-                            {"residual_force", r.residual_force},
-                            {"residual_torque", r.residual_torque},
-                            {"wall_seconds", o.wall_seconds_total},
-                            {"steps_per_second", r.steps_per_second},
-                            {"backend", o.backend_name},
-                            {"threads", o.threads},
-                            {"sessions", o.sessions}};
-        if (respond)
-            j["response"] = response_json(response);
-        std::cout << j.dump() << "\n";
-    }
-    else if (!quiet)
-    {
-        std::cout << "sc_jam: " << scpack::minimize::to_string(r.status) << " (" << r.message << ")\n"
-                  << "  steps " << r.steps << ", " << fmt(o.wall_seconds_total, 3) << " s ("
-                  << fmt(r.steps_per_second, 4) << " steps/s, " << o.backend_name << ", " << o.device << ")\n"
-                  << "  N " << ob.n << ", phi " << fmt(ob.phi, 5) << ", N_c " << ob.contacts << ", N_r " << ob.rattlers
-                  << "\n"
-                  << "  z " << fmt(ob.z, 5) << " (z_e " << fmt(ob.z_e, 5) << ", z_s " << fmt(ob.z_s, 5) << "), f "
-                  << fmt(ob.f, 4) << ", z_c " << fmt(ob.z_c, 5) << ", dz " << fmt(ob.dz, 4) << "\n"
-                  << "  p " << fmt(ob.p, 5) << " (p_s " << fmt(ob.p_s, 5) << "), E/N " << fmt(ob.energy_per_particle, 5)
-                  << " (exact geometry " << fmt(o.obs_exact.energy_per_particle, 5) << ")\n"
-                  << "  written " << s.output_path << "\n";
-        if (respond)
-            print_response(response);
-        else if (!s.protocol.run.empty())
-            std::cout << "  protocols not run: the packing did not converge\n";
-    }
+    if (json_summary || !quiet)
+        print_jam_summary(o, s, respond ? &response : nullptr, json_summary);
     return converged ? 0 : 3;
 }

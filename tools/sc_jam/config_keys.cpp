@@ -1,0 +1,284 @@
+// The table of sc_jam's config keys (config_keys.hpp).
+
+#include "config_keys.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "scpack/geometry/near_parallel_rule_name.hpp"
+
+namespace scjam::config_detail
+{
+namespace
+{
+
+using scpack::geometry::NearParallelRule;
+
+} // namespace
+
+char const* type_name(Type t)
+{
+    switch (t)
+    {
+    case Type::integer: return "integer";
+    case Type::real: return "number";
+    case Type::string: return "string";
+    case Type::boolean: return "boolean";
+    }
+    return "?";
+}
+
+
+char const* rule_name(NearParallelRule r) { return scpack::geometry::to_string(r); }
+
+// protocol.run: "bulk", "shear" or both, comma-separated, each once ("" none).
+std::string protocols_string(std::vector<scpack::box::Deformation> const& v)
+{
+    std::string out;
+    for (auto d : v)
+        out += (out.empty() ? "" : ",") + std::string(scpack::box::to_string(d));
+    return out;
+}
+
+std::vector<scpack::box::Deformation> parse_protocols(std::string const& text, std::string const& field)
+{
+    std::vector<scpack::box::Deformation> v;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ','))
+    {
+        item.erase(0, item.find_first_not_of(" "));
+        item.erase(item.find_last_not_of(" ") + 1);
+        scpack::box::Deformation d{};
+        if (item == "bulk")
+            d = scpack::box::Deformation::bulk;
+        else if (item == "shear")
+            d = scpack::box::Deformation::shear;
+        else
+            throw ConfigError(field + " = \"" + text + "\": unknown protocol \"" + item + "\" (known: bulk, shear)");
+        if (std::find(v.begin(), v.end(), d) != v.end())
+            throw ConfigError(field + " = \"" + text + "\": " + item + " given twice");
+        v.push_back(d);
+    }
+    return v;
+}
+
+// The policies' own names (Policy::name), so that the config and the code cannot disagree.
+char const* policy_name(FirePolicy p)
+{
+    return p == FirePolicy::fire2 ? scpack::minimize::Fire2<double>::name : scpack::minimize::Fire<double>::name;
+}
+
+bool parse_policy(std::string const& s, FirePolicy& p)
+{
+    for (FirePolicy c : {FirePolicy::fire, FirePolicy::fire2})
+        if (s == policy_name(c))
+        {
+            p = c;
+            return true;
+        }
+    return false;
+}
+
+
+#define REAL(SEC, NAME, DOC, FIELD)                                                                              \
+    Key{SEC, NAME, Type::real, json(), DOC, [](Settings& s, json const& v) { s.FIELD = v.get<double>(); },       \
+        [](Settings const& s) { return json(double(s.FIELD)); }}
+#define INT(SEC, NAME, DOC, FIELD)                                                                               \
+    Key{SEC, NAME, Type::integer, json(), DOC,                                                                     \
+        [](Settings& s, json const& v) { s.FIELD = static_cast<decltype(s.FIELD)>(v.get<long long>()); },           \
+        [](Settings const& s) { return json(static_cast<long long>(s.FIELD)); }}
+// A field of MinimizeParams that both policies share (FIELD relative to it): set in both.
+#define PREAL(SEC, NAME, DOC, FIELD)                                                                             \
+    Key{SEC, NAME, Type::real, json(), DOC,                                                                        \
+        [](Settings& s, json const& v) {                                                                              \
+            s.set_params([&](auto& p) { p.FIELD = static_cast<decltype(p.FIELD)>(v.get<double>()); });             \
+        },                                                                                                            \
+        [](Settings const& s) { return json(double(s.params.FIELD)); }}
+#define PINT(SEC, NAME, DOC, FIELD)                                                                              \
+    Key{SEC, NAME, Type::integer, json(), DOC,                                                                     \
+        [](Settings& s, json const& v) {                                                                              \
+            s.set_params([&](auto& p) { p.FIELD = static_cast<decltype(p.FIELD)>(v.get<long long>()); });          \
+        },                                                                                                            \
+        [](Settings const& s) { return json(static_cast<long long>(s.params.FIELD)); }}
+
+// The config's keys. A key's default is the value a default Settings holds (settings.hpp:
+// the library's structs, and sc_jam's own choices set there), so no default is written twice.
+std::vector<Key> const& keys()
+{
+    static std::vector<Key> const k = [] {
+    std::vector<Key> v = {
+        // --- scene ---------------------------------------------------------------------------
+        INT("scene", "n", "number of rods N (>= 2)", scene.n),
+        REAL("scene", "alpha", "aspect ratio alpha = l/d, the same for both species (>= 0; 0: spheres)", scene.alpha),
+        REAL("scene", "d_small", "cap diameter of the first species (> 0)", scene.d_small),
+        REAL("scene", "d_large", "cap diameter of the second species (> 0)", scene.d_large),
+        REAL("scene", "large_fraction", "number fraction of the second species, in [0, 1]", scene.large_fraction),
+        REAL("scene", "phi", "target volume fraction of the random start, in (0, 1); sets the cubic box edge",
+             scene.phi),
+        Key{"scene", "seed", Type::integer, json(), "seed of the random start (integer >= 0, recorded)",
+            [](Settings& s, json const& v) { s.scene.seed = v.get<std::uint64_t>(); },
+            [](Settings const& s) { return json(s.scene.seed); }},
+        REAL("scene", "min_box_over_length",
+             "the paper's finite-size rule: box edge >= this times the longest cylinder length l_max; lower it to "
+             "relax (the minimum-image limit edge/2 > l_max + d_max + skin is always enforced)",
+             min_box_over_length),
+        // --- contact -------------------------------------------------------------------------
+        PREAL("contact", "k_n", "normal spring constant (> 0)", contact.k_n),
+        PREAL("contact", "c_n", "normal damping (>= 0)", contact.c_n),
+        Key{"contact", "near_parallel_rule", Type::string, json(),
+            "near-parallel contact rule: exact | linear_theta (the paper's blend) | smooth_theta (C1 weight) | "
+            "lateral_miss (threshold on (l/2) sin theta) | two_point (conservative: the energy blended towards the "
+            "ends of the projected overlap, parameter contact.two_point_angle)",
+            [](Settings& s, json const& v) {
+                NearParallelRule r{};
+                if (!scpack::geometry::from_string(v.get<std::string>(), r))
+                    throw ConfigError("contact.near_parallel_rule = \"" + v.get<std::string>() +
+                                      "\": must be one of " + scpack::geometry::near_parallel_rule_names());
+                s.set_params([&](auto& p) { p.contact.near_parallel.rule = r; });
+            },
+            [](Settings const& s) { return json(rule_name(s.params.contact.near_parallel.rule)); }},
+        PREAL("contact", "theta_thres",
+              "threshold of the near-parallel rule: radians for *_theta rules (in (0, pi/2]), a length for "
+              "lateral_miss (> 0); ignored by exact and two_point",
+              contact.near_parallel.theta_thres),
+        PREAL("contact", "two_point_angle",
+              "two_point only: the angle theta (radians, in (0, pi/2]) below which the energy moves from the exact "
+              "overlap towards the overlaps at the two ends of the projected overlap interval",
+              contact.near_parallel.two_point_angle),
+        // --- fire ----------------------------------------------------------------------------
+        Key{"fire", "policy", Type::string, json(),
+            "minimiser: fire (FIRE, tuned by the fire.* keys) | fire2 (FIRE 2.0, Guenole et al. 2020, tuned by "
+            "the fire2.* keys)",
+            [](Settings& s, json const& v) {
+                if (!parse_policy(v.get<std::string>(), s.policy))
+                    throw ConfigError("fire.policy = \"" + v.get<std::string>() + "\": must be one of fire, fire2");
+            },
+            [](Settings const& s) { return json(policy_name(s.policy)); }},
+        INT("fire", "n_min", "FIRE N_min: steps with P > 0 before dt grows (>= 0)", params.policy.n_min),
+        REAL("fire", "f_inc", "FIRE dt growth factor (>= 1)", params.policy.f_inc),
+        REAL("fire", "f_dec", "FIRE dt cut on P <= 0, in (0, 1)", params.policy.f_dec),
+        REAL("fire", "alpha_start", "FIRE initial mixing alpha, in [0, 1)", params.policy.alpha_start),
+        REAL("fire", "f_alpha", "FIRE alpha decay factor, in (0, 1]", params.policy.f_alpha),
+        REAL("fire", "dt_max", "FIRE largest time step (>= run.dt)", params.policy.dt_max),
+        // --- fire2 (fire.policy = fire2) -----------------------------------------------------
+        INT("fire2", "n_delay",
+            "FIRE 2.0 N_delay: steps with P > 0 before dt grows, and first steps without dt cuts (>= 0)",
+            params_fire2.policy.n_delay),
+        REAL("fire2", "f_inc", "FIRE 2.0 dt growth factor (>= 1)", params_fire2.policy.f_inc),
+        REAL("fire2", "f_dec", "FIRE 2.0 dt cut on P <= 0, in (0, 1)", params_fire2.policy.f_dec),
+        REAL("fire2", "alpha_start", "FIRE 2.0 initial mixing alpha, in [0, 1)",
+             params_fire2.policy.alpha_start),
+        REAL("fire2", "f_alpha", "FIRE 2.0 alpha decay factor, in (0, 1]",
+             params_fire2.policy.f_alpha),
+        REAL("fire2", "dt_max", "FIRE 2.0 largest time step (>= run.dt)",
+             params_fire2.policy.dt_max),
+        REAL("fire2", "dt_min",
+             "FIRE 2.0 smallest time step a cut leaves (the paper's 0.02 run.dt), in (0, run.dt]",
+             params_fire2.policy.dt_min),
+        // --- run -----------------------------------------------------------------------------
+        PREAL("run", "dt", "initial time step, units of sqrt(m/k_n) (> 0)", dt),
+        PREAL("run", "mass", "mass of every rod (> 0)", mass),
+        PREAL("run", "skin", "Verlet-list skin, units of length (>= 0; 0 = automatic: 0.8 where the box allows it, else 0.3)", skin),
+        PINT("run", "max_steps", "step cap; reaching it ends as not_converged (>= 1)", max_steps),
+        PINT("run", "check_interval", "steps between host checks = the stopping-rule window (>= 1)",
+             check_interval),
+        PREAL("run", "energy_rel_tol", "paper's rule: relative change of E over a window below this (> 0)",
+              energy_rel_tol),
+        PREAL("run", "ekin_tol", "paper's rule: E_kin/N below this (> 0)", ekin_tol),
+        PREAL("run", "residual_tol",
+              "max|F| and max|tau| relative to the mean contact force (times the mean half-length) below this (> 0)",
+              residual_tol),
+        PREAL("run", "energy_floor", "E/N below this ends as unjammed (>= 0)", energy_floor),
+        PINT("run", "stall_checks", "windows meeting the paper's rule but not the residuals before stalled (>= 1)",
+             stall_checks),
+        PREAL("run", "dt_stall", "FIRE dt below this times run.dt ends as stalled, in (0, 1)", dt_stall),
+        PREAL("run", "blowup_factor", "E above this times its start ends as diverged (> 1)", blowup_factor),
+        PREAL("run", "max_move",
+              "a rod moving more than this times the smallest diameter in one step ends as diverged "
+              "(the time step is far too large) (> 0)",
+              max_move),
+        // --- output --------------------------------------------------------------------------
+        Key{"output", "path", Type::string, json(), "HDF5 file of the packing (--output overrides)",
+            [](Settings& s, json const& v) { s.output_path = v.get<std::string>(); },
+            [](Settings const& s) { return json(s.output_path); }},
+        // --- checkpoint ----------------------------------------------------------------------
+        Key{"checkpoint", "path", Type::string, json(), "checkpoint file; empty: <output.path>.ckpt",
+            [](Settings& s, json const& v) { s.checkpoint_path = v.get<std::string>(); },
+            [](Settings const& s) { return json(s.checkpoint_path); }},
+        INT("checkpoint", "every_steps",
+            "checkpoint boundary every this many steps, a multiple of run.check_interval; 0: none. Results do "
+            "not depend on it (resume is bit-exact)",
+            checkpoint_every_steps),
+        REAL("checkpoint", "every_seconds",
+             "if > 0, a boundary writes the file only when this many seconds passed since the last write (>= 0)",
+             checkpoint_every_seconds),
+        Key{"checkpoint", "keep", Type::boolean, json(), "keep the checkpoint file after a finished run",
+            [](Settings& s, json const& v) { s.checkpoint_keep = v.get<bool>(); },
+            [](Settings const& s) { return json(s.checkpoint_keep); }},
+        // --- execution -----------------------------------------------------------------------
+        Key{"execution", "backend", Type::string, json(), "backend (--backend overrides)",
+            [](Settings& s, json const& v) { s.backend = v.get<std::string>(); },
+            [](Settings const& s) { return json(s.backend); }},
+        INT("execution", "threads",
+            "OpenMP threads of the omp and thrust-omp backends (>= 0; 0: OMP_NUM_THREADS, else the core count; "
+            "--threads overrides)",
+            threads),
+        // --- protocol (docs/moduli.md) -------------------------------------------------------
+        Key{"protocol", "run", Type::string, json(),
+            "quasistatic protocols after the jam, comma-separated: bulk (K, K_s) and/or shear (mu, mu_s); empty: "
+            "none (--protocol overrides)",
+            [](Settings& s, json const& v) { s.protocol.run = parse_protocols(v.get<std::string>(), "protocol.run"); },
+            [](Settings const& s) { return json(protocols_string(s.protocol.run)); }},
+        INT("protocol", "steps", "strain steps per protocol (>= 1)", protocol.steps),
+        REAL("protocol", "dgamma", "strain per step: dV/V = -dgamma (bulk), x += dgamma y (shear), in (0, 0.01]",
+             protocol.dgamma),
+        REAL("protocol", "residual_tol",
+             "each step's minimisation ends when max|F| and max|tau| are below this times the mean contact force "
+             "(times the mean half-length); the stress error must stay well below K dgamma (docs/moduli.md), in "
+             "[1.5e-8, 1e-2]",
+             protocol.residual_tol),
+        Key{"protocol", "both_signs", Type::boolean, json(),
+            "also strain by -dgamma from the same start and fit both branches (the central estimate)",
+            [](Settings& s, json const& v) { s.protocol.both_signs = v.get<bool>(); },
+            [](Settings const& s) { return json(s.protocol.both_signs); }},
+        INT("protocol", "max_steps_per_step",
+            "FIRE step cap of each step's minimisation; a step reaching it is recorded not_converged (>= 1)",
+            protocol.max_steps_per_step),
+    };
+    Settings const defaults{};
+    for (auto& key : v)
+        key.def = key.get(defaults);
+    return v;
+    }();
+    return k;
+}
+
+#undef REAL
+#undef INT
+#undef PREAL
+#undef PINT
+
+std::vector<std::string> sections()
+{
+    std::vector<std::string> s;
+    for (auto const& k : keys())
+        if (std::find(s.begin(), s.end(), k.section) == s.end())
+            s.push_back(k.section);
+    return s;
+}
+
+std::string show(json const& v)
+{
+    std::string s = v.dump();
+    if (s.size() > 60)
+        s = s.substr(0, 57) + "...";
+    return s;
+}
+
+[[noreturn]] void fail(std::string const& field, json const& value, std::string const& why)
+{
+    throw ConfigError(field + " = " + show(value) + ": " + why);
+}
+
+} // namespace scjam::config_detail

@@ -1,0 +1,155 @@
+#include "summary.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "response_io.hpp"
+
+namespace scjam
+{
+namespace
+{
+
+// Steps of a response that did not converge (their stresses carry the minimiser's error).
+long long unconverged_steps(scpack::protocol::ResponseSeries const& s)
+{
+    long long n = 0;
+    for (auto const& st : s.steps)
+        n += st.status != scpack::minimize::Status::converged;
+    return n;
+}
+
+} // namespace
+
+long long unconverged_steps(Response const& r)
+{
+    long long n = 0;
+    for (auto const& s : r.series)
+        n += unconverged_steps(s);
+    return n;
+}
+
+namespace
+{
+
+nlohmann::json response_json(Response const& r)
+{
+    nlohmann::json j = nlohmann::json::object();
+    for (auto const& s : r.series)
+    {
+        auto const f = fit_series(s);
+        bool const bulk = s.kind == scpack::box::Deformation::bulk;
+        std::string const m = bulk ? "K" : "mu";
+        long long const bad = unconverged_steps(s);
+        auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+        j[scpack::box::to_string(s.kind)] = {{m, num(f.modulus)},         {m + "_err", num(f.modulus_err)},
+                                             {m + "_s", num(f.side)},     {m + "_s_err", num(f.side_err)},
+                                             {"r2", num(f.r2)},           {"n_fit", f.n_fit},
+                                             {"rearranged", f.first_rearranged}, {"unconverged_steps", bad},
+                                             {"fire_steps", s.fire_steps}, {"wall_seconds", s.wall_seconds}};
+    }
+    return j;
+}
+
+void print_response(Response const& r)
+{
+    for (auto const& s : r.series)
+    {
+        auto const f = fit_series(s);
+        bool const bulk = s.kind == scpack::box::Deformation::bulk;
+        std::cout << "  " << scpack::box::to_string(s.kind) << ": " << (bulk ? "K " : "mu ") << fmt(f.modulus, 5)
+                  << " +- " << fmt(f.modulus_err, 2) << ", " << (bulk ? "K_s " : "mu_s ") << fmt(f.side, 5) << " +- "
+                  << fmt(f.side_err, 2) << " (" << f.note << "; R^2 " << fmt(f.r2, 8) << "; " << s.fire_steps
+                  << " FIRE steps, " << fmt(s.wall_seconds, 3) << " s)\n";
+    }
+    if (long long const bad = unconverged_steps(r))
+        std::cout << "  warning: " << bad << " protocol step(s) did not converge to protocol.residual_tol; their "
+                  << "stresses carry the minimiser's error (docs/moduli.md: far above jamming a step can need "
+                  << "more than protocol.max_steps_per_step, and the linear_theta rule can floor above the tolerance)\n";
+}
+
+} // namespace
+
+void print_jam_summary(Outcome const& o, Settings const& s, Response const* response, bool json)
+{
+    auto const& r = o.result;
+    auto const& ob = o.obs;
+    if (json)
+    {
+        nlohmann::json j = {{"status", scpack::minimize::to_string(r.status)},
+                            {"message", r.message},
+                            {"output", s.output_path},
+                            {"steps", r.steps},
+                            {"N", ob.n},
+                            {"N_c", ob.contacts},
+                            {"N_r", ob.rattlers},
+                            {"z", ob.z},
+                            {"z_e", ob.z_e},
+                            {"z_s", ob.z_s},
+                            {"f", ob.f},
+                            {"z_c", ob.z_c},
+                            {"dz", ob.dz},
+                            {"p", ob.p},
+                            {"p_s", ob.p_s},
+                            {"sigma", ob.sigma},
+                            {"E_per_N", ob.energy_per_particle},
+                            {"E_per_N_exact", o.obs_exact.energy_per_particle},
+                            {"phi", ob.phi},
+                            {"residual_force", r.residual_force},
+                            {"residual_torque", r.residual_torque},
+                            {"wall_seconds", o.wall_seconds_total},
+                            {"steps_per_second", r.steps_per_second},
+                            {"backend", o.backend_name},
+                            {"threads", o.threads},
+                            {"sessions", o.sessions}};
+        if (response)
+            j["response"] = response_json(*response);
+        std::cout << j.dump() << "\n";
+    }
+    else
+    {
+        std::cout << "sc_jam: " << scpack::minimize::to_string(r.status) << " (" << r.message << ")\n"
+                  << "  steps " << r.steps << ", " << fmt(o.wall_seconds_total, 3) << " s ("
+                  << fmt(r.steps_per_second, 4) << " steps/s, " << o.backend_name << ", " << o.device << ")\n"
+                  << "  N " << ob.n << ", phi " << fmt(ob.phi, 5) << ", N_c " << ob.contacts << ", N_r " << ob.rattlers
+                  << "\n"
+                  << "  z " << fmt(ob.z, 5) << " (z_e " << fmt(ob.z_e, 5) << ", z_s " << fmt(ob.z_s, 5) << "), f "
+                  << fmt(ob.f, 4) << ", z_c " << fmt(ob.z_c, 5) << ", dz " << fmt(ob.dz, 4) << "\n"
+                  << "  p " << fmt(ob.p, 5) << " (p_s " << fmt(ob.p_s, 5) << "), E/N " << fmt(ob.energy_per_particle, 5)
+                  << " (exact geometry " << fmt(o.obs_exact.energy_per_particle, 5) << ")\n"
+                  << "  written " << s.output_path << "\n";
+        if (response)
+            print_response(*response);
+        else if (!s.protocol.run.empty())
+            std::cout << "  protocols not run: the packing did not converge\n";
+    }
+}
+
+void print_response_summary(Response const& r, std::string const& from, std::string const& output, bool json)
+{
+    if (json)
+        std::cout << nlohmann::json{{"from", from}, {"output", output}, {"response", response_json(r)},
+                                    {"backend", r.backend_name}, {"threads", r.threads},
+                                    {"wall_seconds", r.wall_seconds}}
+                         .dump()
+                  << "\n";
+    else
+    {
+        std::cout << "sc_jam: protocols on " << from << " (" << r.backend_name << ", " << r.device << ", "
+                  << fmt(r.wall_seconds, 3) << " s)\n";
+        print_response(r);
+        std::cout << "  written " << output << "\n";
+    }
+}
+
+std::string fmt(double v, int prec)
+{
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*g", prec, v == 0 ? 0.0 : v); // never "-0"
+    return b;
+}
+
+} // namespace scjam

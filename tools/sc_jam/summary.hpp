@@ -1,0 +1,23 @@
+#pragma once
+// sc_jam's summaries on stdout: one JSON object (--json) or a few readable lines.
+
+#include <string>
+
+#include "settings.hpp"
+
+namespace scjam
+{
+
+// Protocol steps of `r` that did not converge (their stresses carry the minimiser's error).
+long long unconverged_steps(Response const& r);
+
+// A jam's result; `response`: its protocols, or null when they did not run.
+void print_jam_summary(Outcome const& o, Settings const& s, Response const* response, bool json);
+
+// The protocols of `sc_jam --from`, run on the packing `from` and written to `output`.
+void print_response_summary(Response const& r, std::string const& from, std::string const& output, bool json);
+
+// v with `prec` significant digits, never "-0".
+std::string fmt(double v, int prec = 6);
+
+} // namespace scjam
