@@ -10,6 +10,7 @@
 #include <cmath>
 #include <vector>
 
+#include "harness/scenes.hpp"
 #include "harness/test_backend.hpp"
 #include "scpack/scpack.hpp"
 
@@ -48,12 +49,8 @@ Vec3<double> brute_image(double L, double g, Vec3<double> dr)
     return best;
 }
 
-struct Rods
-{
-    double L = 20, gamma = 0;
-    std::vector<Vec3<double>> pos, axis;
-    std::vector<double> diam, half;
-};
+using test_harness::Rods;
+using test_harness::to_packing;
 
 double pair_energy(Rods const& s, int i, int j)
 {
@@ -116,21 +113,6 @@ Rods random_cluster(init::SplitMix64& g, int n, Vec3<double> centre, double spre
         if (well_conditioned(s, contacts) && contacts >= min_contacts)
             return s;
     }
-}
-
-Packing<double> to_packing(Rods const& s)
-{
-    Packing<double> p;
-    p.box.edge = s.L;
-    p.box.strain = s.gamma;
-    p.pos = s.pos;
-    for (std::size_t i = 0; i < s.pos.size(); ++i)
-    {
-        p.quat.push_back(quat_from_axis(s.axis[i]));
-        p.diam.push_back(s.diam[i]);
-        p.length.push_back(2 * s.half[i]);
-    }
-    return p;
 }
 
 minimize::MinimizeParams<double> exact_params()

@@ -39,12 +39,8 @@ Vec3<double> near_z(init::SplitMix64& g, double tilt)
     return (1 / norm(a)) * a;
 }
 
-struct Rods
-{
-    double L = 20, gamma = 0;
-    std::vector<Vec3<double>> pos, axis;
-    std::vector<double> diam, half;
-};
+using test_harness::Rods;
+using test_harness::to_packing;
 
 test_harness::Pair pair_of(Rods const& s, int i, int j)
 {
@@ -59,21 +55,6 @@ double energy(Rods const& s, double k)
         for (std::size_t j = i + 1; j < s.pos.size(); ++j)
             e += test_harness::reference_energy(pair_of(s, int(i), int(j)), kAngle, k);
     return e;
-}
-
-Packing<double> to_packing(Rods const& s)
-{
-    Packing<double> p;
-    p.box.edge = s.L;
-    p.box.strain = s.gamma;
-    p.pos = s.pos;
-    for (std::size_t i = 0; i < s.pos.size(); ++i)
-    {
-        p.quat.push_back(quat_from_axis(s.axis[i]));
-        p.diam.push_back(s.diam[i]);
-        p.length.push_back(2 * s.half[i]);
-    }
-    return p;
 }
 
 template <class Policy = minimize::Fire<double>>

@@ -4,12 +4,37 @@
 // packings.
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "scpack/init/random_packing.hpp"
 #include "scpack/packing.hpp"
 
 namespace test_harness
 {
+
+// A few rods placed by hand in a (sheared) cubic periodic box: the force and energy tests'
+// scenes, written down field by field.
+struct Rods
+{
+    double L = 20, gamma = 0;
+    std::vector<scpack::Vec3<double>> pos, axis;
+    std::vector<double> diam, half;
+};
+
+inline scpack::Packing<double> to_packing(Rods const& s)
+{
+    scpack::Packing<double> p;
+    p.box.edge = s.L;
+    p.box.strain = s.gamma;
+    p.pos = s.pos;
+    for (std::size_t i = 0; i < s.pos.size(); ++i)
+    {
+        p.quat.push_back(scpack::quat_from_axis(s.axis[i]));
+        p.diam.push_back(s.diam[i]);
+        p.length.push_back(2 * s.half[i]);
+    }
+    return p;
+}
 
 // Whether two packings hold the same rods bit for bit: positions, orientations, velocities,
 // angular momenta and shapes (for runs that must be one trajectory: same seed, resumed,
