@@ -29,8 +29,6 @@ char const* type_name(Type t)
 }
 
 
-char const* rule_name(NearParallelRule r) { return scpack::geometry::to_string(r); }
-
 // protocol.run: "bulk", "shear" or both, comma-separated, each once ("" none).
 std::string protocols_string(std::vector<scpack::box::Deformation> const& v)
 {
@@ -137,7 +135,7 @@ std::vector<Key> const& keys()
                                       "\": must be one of " + scpack::geometry::near_parallel_rule_names());
                 s.set_params([&](auto& p) { p.contact.near_parallel.rule = r; });
             },
-            [](Settings const& s) { return json(rule_name(s.params.contact.near_parallel.rule)); }},
+            [](Settings const& s) { return json(scpack::geometry::to_string(s.params.contact.near_parallel.rule)); }},
         PREAL("contact", "theta_thres",
               "threshold of the near-parallel rule: radians for *_theta rules (in (0, pi/2]), a length for "
               "lateral_miss (> 0); ignored by exact and two_point",

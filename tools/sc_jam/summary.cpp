@@ -13,6 +13,14 @@ namespace scjam
 namespace
 {
 
+// v with `prec` significant digits, never "-0".
+std::string fmt(double v, int prec = 6)
+{
+    char b[64];
+    std::snprintf(b, sizeof b, "%.*g", prec, v == 0 ? 0.0 : v); // never "-0"
+    return b;
+}
+
 // Steps of a response that did not converge (their stresses carry the minimiser's error).
 long long unconverged_steps(scpack::protocol::ResponseSeries const& s)
 {
@@ -143,13 +151,6 @@ void print_response_summary(Response const& r, std::string const& from, std::str
         print_response(r);
         std::cout << "  written " << output << "\n";
     }
-}
-
-std::string fmt(double v, int prec)
-{
-    char b[64];
-    std::snprintf(b, sizeof b, "%.*g", prec, v == 0 ? 0.0 : v); // never "-0"
-    return b;
 }
 
 } // namespace scjam

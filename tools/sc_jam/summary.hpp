@@ -17,7 +17,4 @@ void print_jam_summary(Outcome const& o, Settings const& s, Response const* resp
 // The protocols of `sc_jam --from`, run on the packing `from` and written to `output`.
 void print_response_summary(Response const& r, std::string const& from, std::string const& output, bool json);
 
-// v with `prec` significant digits, never "-0".
-std::string fmt(double v, int prec = 6);
-
 } // namespace scjam
