@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One device call: configure and build everything with CUDA (sm_90), run the whole test suite
 # (CPU backends and the CUDA one), then the requested benchmark suite. Output under $OUT.
-#   bash benchmarks/gpu_session.sh [tests] [sanitize] [profile] [profile-warm] [moduli] [moduli-probe] [paper] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
+#   bash benchmarks/gpu_session.sh [probe] [bg-build] [tests] [sanitize] [profile] [profile-warm] [moduli] [moduli-probe] [paper] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
 #   suites: see benchmarks/run_all.py. REBUILD=0 skips even the incremental build of an existing build-gpu; DEADLINE=S
 #   gives a study without a budget the time left of S seconds from the start; SKIP="a.jsonl ..."
 #   continues a study, skipping the runs those files hold. moduli: MODULI_PHI, MODULI_RULES,
@@ -77,6 +77,18 @@ for s in "$@"; do
         -o "$OUT/moduli_from_omp16.h5" --json > "$OUT/moduli_from_omp16.jsonl"; echo "omp16 --from rc=$?"; cut -c1-900 "$OUT/moduli_from_omp16.jsonl"; }
       [ -f "$f" ] && { timeout 100 build-gpu/tools/sc_jam/sc_jam --from "$f" --protocol bulk,shear --backend cuda \
         -o "$OUT/moduli_from_cuda.h5" --json > "$OUT/moduli_from_cuda.jsonl"; echo "cuda --from rc=$?"; cut -c1-900 "$OUT/moduli_from_cuda.jsonl"; };;
+    probe) # the default scene's jam + bulk,shear through sc_jam on cuda and on thrust-omp (16
+      # threads): the summary must name the backend that ran, and the times tell the two apart
+      for be in cuda thrust-omp; do t=$(date +%s)
+        timeout 90 build-gpu/tools/sc_jam/sc_jam --backend $be --threads 16 --protocol bulk,shear \
+          -o "$OUT/probe_$be.h5" --json > "$OUT/probe_$be.jsonl" 2> "$OUT/probe_$be.err"
+        echo "probe $be rc=$? $(( $(date +%s) - t )) s"; cut -c1-900 "$OUT/probe_$be.jsonl"; tail -3 "$OUT/probe_$be.err"
+      done;;
+    bg-build) # build BG_TARGETS (default: the CUDA tests and benchmarks) at low priority while the
+      # steps after this one run; killed at the end of the call if unfinished (a warm machine keeps
+      # the objects for the next call)
+      (nice -n 10 cmake --build build-gpu -j8 --target ${BG_TARGETS:-scpack_tests_cuda bench_fire_cuda} > "$OUT/bg_build.log" 2>&1; echo "bg-build rc=$?" >> "$OUT/bg_build.log") < /dev/null &
+      bgpid=$!;;
     moduli-probe) # issue 13: the protocols on CUDA took > 3 min at paper scale where the CPU takes 1
       # (session 8, H200): the default scene's bulk,shear on cuda and on thrust-omp with a step cap
       # of 20,000 per strain step, the files kept for their per-step steps, status and residuals;
@@ -123,3 +135,7 @@ for s in "$@"; do
     *) python3 benchmarks/run_all.py --build build-gpu --suite "$s" --threads 16 --timeout 120 --out "$OUT/bench_$s.jsonl" 2>&1 | tail -40;;
   esac
 done
+if [ -n "${bgpid:-}" ]; then
+  if kill -0 "$bgpid" 2>/dev/null; then echo "bg-build unfinished at $(( $(date +%s) - T0 )) s: stopped"; pkill -TERM -P "$bgpid"; kill "$bgpid" 2>/dev/null
+  else tail -2 "$OUT/bg_build.log"; fi
+fi
