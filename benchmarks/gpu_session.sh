@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One device call: configure and build everything with CUDA (sm_90), run the whole test suite
 # (CPU backends and the CUDA one), then the requested benchmark suite. Output under $OUT.
-#   bash benchmarks/gpu_session.sh [probe] [bg-build] [tests] [sanitize] [profile] [profile-warm] [moduli] [moduli-probe] [paper] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
+#   bash benchmarks/gpu_session.sh [probe] [bg-build] ... [bundle] [tests] [sanitize] [profile] [profile-warm] [moduli] [moduli-probe] [paper] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
 #   suites: see benchmarks/run_all.py. REBUILD=0 skips even the incremental build of an existing build-gpu; DEADLINE=S
 #   gives a study without a budget the time left of S seconds from the start; SKIP="a.jsonl ..."
 #   continues a study, skipping the runs those files hold. moduli: MODULI_PHI, MODULI_RULES,
@@ -20,6 +20,13 @@ if [ "${REBUILD:-1}" = 1 ] || [ ! -d build-gpu ]; then
     -DSCPACK_ENABLE_THRUST_OMP=ON -DSCPACK_ENABLE_CUDA=ON -DSCPACK_ENABLE_PYTHON=OFF > "$OUT/configure.log" 2>&1 || { tail -30 "$OUT/configure.log"; exit 1; }
   cmake --build build-gpu -j16 ${TARGETS:+--target $TARGETS} > "$OUT/build.log" 2>&1 || { grep -E "error" "$OUT/build.log" | head -30; exit 1; }
 fi
+# the end of a bg-build: its last lines, or a stop if it is still running (called by bundle and at the end)
+finish_bg() {
+  [ -n "${bgpid:-}" ] || return 0
+  if kill -0 "$bgpid" 2>/dev/null; then echo "bg-build unfinished at $(( $(date +%s) - T0 )) s: stopped"; pkill -TERM -P "$bgpid"; kill "$bgpid" 2>/dev/null
+  else tail -2 "$OUT/bg_build.log"; fi
+  bgpid=
+}
 for s in "$@"; do
   case $s in
     tests) echo "build done at $(( $(date +%s) - T0 )) s"; (cd build-gpu && OMP_NUM_THREADS=16 ctest --output-on-failure -j4 > "$OUT/ctest.log" 2>&1; tail -25 "$OUT/ctest.log");;
@@ -115,17 +122,33 @@ for s in "$@"; do
       # SIGTERM (a checkpoint) 10 s later. Then sc_analyze; back: the analysis, the timings, the packings.
       python3 -m pip install -q --no-index --no-deps --no-compile --target /tmp/site .whl/*.whl && export PYTHONPATH=/tmp/site
       export SCPACK_CAMPAIGN_ROOT=/tmp/paper SCPACK_SC_JAM=$PWD/build-gpu/tools/sc_jam/sc_jam SCPACK_JAM_TIMEOUT=${PAPER_JOB_TIMEOUT:-150}
-      python3 campaigns/paper/init.py --alphas "${PAPER_ALPHAS:-10,20,40}" --seeds "${PAPER_SEEDS:-1}"
+      # PAPER_ALPHAS may name waves separated by spaces ("10,20,40 15,30", or with their own seeds
+      # "10,20,40@1 15,30@1 10,20,40@2,3"): a wave's jobs are
+      # created and run only once the wave before it has ended, so a cut budget leaves whole alphas
       budget=${PAPER_BUDGET:-$(( ${DEADLINE:-0} > 0 ? $(left) - 60 : 300 ))}; echo "paper: budget $budget s"
-      setsid python3 campaigns/paper/project.py run --parallel "${PAPER_PARALLEL:-4}" > "$OUT/paper_run.log" 2>&1 &
-      prun=$!; tp=$(date +%s)
-      while kill -0 $prun 2>/dev/null && [ $(( $(date +%s) - tp )) -lt "$budget" ]; do sleep 2; done
-      if kill -0 $prun 2>/dev/null; then kill -TERM -- -$prun; sleep 10; kill -KILL -- -$prun 2>/dev/null; fi
-      wait $prun; echo "paper run: $(( $(date +%s) - tp )) s"
+      tp=$(date +%s)
+      for wave in ${PAPER_ALPHAS:-10,20,40}; do
+        [ $(( $(date +%s) - tp )) -lt "$budget" ] || break
+        wa=${wave%@*}; ws=${PAPER_SEEDS:-1}; [ "$wa" != "$wave" ] && ws=${wave#*@}
+        python3 campaigns/paper/init.py --alphas "$wa" --seeds "$ws"
+        setsid python3 campaigns/paper/project.py run --parallel "${PAPER_PARALLEL:-4}" >> "$OUT/paper_run.log" 2>&1 &
+        prun=$!
+        while kill -0 $prun 2>/dev/null && [ $(( $(date +%s) - tp )) -lt "$budget" ]; do sleep 2; done
+        if kill -0 $prun 2>/dev/null; then kill -TERM -- -$prun; sleep 10; kill -KILL -- -$prun 2>/dev/null; fi
+        wait $prun; echo "paper wave $wave ended at $(( $(date +%s) - tp )) s"
+      done
       python3 campaigns/timings.py /tmp/paper --json "$OUT/paper_timings.json" | tee "$OUT/paper_timings.txt"
       SCPACK_PLOT=0 bash campaigns/small/analyze.sh build-gpu/tools/sc_analyze/sc_analyze > "$OUT/paper_summary.txt" 2>&1
       tail -20 "$OUT/paper_summary.txt"; cp /tmp/paper/results/analysis.json "$OUT/paper_analysis.json"
-      tar czf "$OUT/paper_packings.tar.gz" -C /tmp/paper --exclude '*.ckpt*' workspace; ls -la "$OUT/paper_packings.tar.gz";;
+      tar czf "$OUT/paper_jobs.tar.gz" -C /tmp/paper --exclude '*.ckpt*' --exclude '*.h5' workspace
+      # the packings too where they fit what a call brings back (16 MiB a file)
+      tar czf /tmp/paper_packings.tar.gz -C /tmp/paper --exclude '*.ckpt*' workspace
+      sz=$(stat -c %s /tmp/paper_packings.tar.gz); echo "packings tar: $sz bytes"
+      [ "$sz" -lt 16000000 ] && mv /tmp/paper_packings.tar.gz "$OUT/";;
+    bundle) # last: every small file under $OUT into one tar (a call brings back 8 files at most);
+      # session.log (the tee of the call's output), tars and the .h5 files stay as they are
+      finish_bg; (cd "$OUT" && find . -maxdepth 1 -type f ! -name '*.tar.gz' ! -name '*.h5' ! -name session.log -printf '%P\n' > /tmp/bundle.list \
+        && tar czf session_files.tar.gz -T /tmp/bundle.list && xargs rm -f < /tmp/bundle.list && ls -la);;
     study) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --quick --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study-full) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study=*) # study=ALPHAS[:BUDGET_S]: the full study on those alphas, seeds 1 and 2
@@ -135,7 +158,4 @@ for s in "$@"; do
     *) python3 benchmarks/run_all.py --build build-gpu --suite "$s" --threads 16 --timeout 120 --out "$OUT/bench_$s.jsonl" 2>&1 | tail -40;;
   esac
 done
-if [ -n "${bgpid:-}" ]; then
-  if kill -0 "$bgpid" 2>/dev/null; then echo "bg-build unfinished at $(( $(date +%s) - T0 )) s: stopped"; pkill -TERM -P "$bgpid"; kill "$bgpid" 2>/dev/null
-  else tail -2 "$OUT/bg_build.log"; fi
-fi
+finish_bg
