@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end test of the campaign tooling with the tiny campaign (campaigns/README.md):
 # init, run, interrupt the flow run after the first job finished, resume, check every job done,
+# one job again through signac-flow's SLURM submission (a stand-in sbatch runs the script),
 # analyze (sc_analyze), plot (plot_analysis.py) and check the figures (check_plot.py).
 #
 #   campaigns/small/ci_test.sh SC_JAM SC_ANALYZE [WORKDIR]
@@ -79,6 +80,40 @@ EOF
 echo "== a second run has nothing left to do"
 "$py" "$here/project.py" run > run3.log 2>&1 || fail "the third run failed"
 grep -q "sc_jam" run3.log && fail "the third run ran sc_jam again"
+
+echo "== SLURM: one job submitted through signac-flow's SLURM environment to a stand-in sbatch"
+# No scheduler here: `sbatch FILE` is a script that keeps FILE and runs it with bash at once
+# (what a compute node would do), `squeue` reports no jobs. This tests what signac-flow renders
+# (the #SBATCH header, the cd into the project, `project.py exec jam <id>`) end to end: the
+# job's packing is removed, the job is submitted, and the packing it writes must equal the one
+# before bit for bit (same config, seed and backend).
+mkdir -p fake_slurm
+cat > fake_slurm/sbatch <<'EOF'
+#!/usr/bin/env bash
+[ "${1:-}" = --version ] && { echo "slurm 0.0 (stand-in)"; exit 0; }
+script="${@: -1}"; n=$(ls "$(dirname "$0")"/submitted_*.sh 2>/dev/null | wc -l)
+cp "$script" "$(dirname "$0")/submitted_$n.sh"
+bash "$script" > "$(dirname "$0")/job_$n.log" 2>&1 || { echo "stand-in sbatch: the script failed" >&2; exit 1; }
+echo "Submitted batch job $((n + 1))"
+EOF
+printf '#!/usr/bin/env bash\nexit 0\n' > fake_slurm/squeue
+chmod +x fake_slurm/sbatch fake_slurm/squeue
+jid=$("$py" -c "import os,signac; p=signac.get_project(os.environ['SCPACK_CAMPAIGN_ROOT']); print(sorted(j.id for j in p)[0])")
+cp "workspace/$jid/packing.h5" before_submit.h5
+rm "workspace/$jid/packing.h5"
+PATH="$PWD/fake_slurm:$PATH" SIGNAC_FLOW_ENVIRONMENT=DefaultSlurmEnvironment \
+  "$py" "$here/project.py" submit -n 1 > submit.log 2>&1 || { cat submit.log; fail "project.py submit failed"; }
+[ -f fake_slurm/submitted_0.sh ] || { cat submit.log; fail "signac-flow called no sbatch"; }
+grep -q '^#SBATCH' fake_slurm/submitted_0.sh || fail "the submitted script has no #SBATCH header"
+grep -v "^#" fake_slurm/submitted_0.sh | grep -q "jam.*$jid" || { cat fake_slurm/submitted_0.sh; fail "the script does not run jam on job $jid"; }
+"$py" - "$jid" <<'EOF' || { cat fake_slurm/job_0.log; fail "the submitted job's packing differs from the one before"; }
+import sys, h5py, numpy as np
+a, b = h5py.File("before_submit.h5", "r"), h5py.File(f"workspace/{sys.argv[1]}/packing.h5", "r")
+assert b["run"].attrs["status"] in (b"converged", "converged"), b["run"].attrs["status"]
+for name in ("particles/position", "particles/quaternion", "contacts/force", "observables/p"):
+    assert np.array_equal(a[name][()], b[name][()]), name
+print("the job submitted through the stand-in sbatch wrote the same packing bit for bit")
+EOF
 
 echo "== analyze"
 SCPACK_PLOT=0 bash "$here/analyze.sh" "$sc_analyze"
