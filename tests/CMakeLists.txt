@@ -61,6 +61,16 @@ add_test(NAME omp_2threads COMMAND scpack_tests_omp)
 # whole time slices per parallel region (README, "sc_jam", Threads); it is read at start-up.
 set_tests_properties(omp_2threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;GOMP_SPINCOUNT=1000")
 
+# The soak (benchmarks/bench_soak.cpp, issue 17) at a tiny scene: 20 packings back to back in
+# one process, one thread; after the warm-up the heap in use must not change by a byte (glibc's
+# per-thread cache off: it holds freed chunks as in use) and the resident set by 1 MiB. ~5 s.
+add_executable(scpack_soak ${PROJECT_SOURCE_DIR}/benchmarks/bench_soak.cpp)
+target_link_libraries(scpack_soak PRIVATE scpack::scpack)
+add_test(NAME soak COMMAND scpack_soak 20 64 1 0.75 ${CMAKE_CURRENT_BINARY_DIR}/soak.jsonl large_fraction=0 threads=1
+                           heap_limit_kib=0)
+set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 60
+                     ENVIRONMENT "OMP_NUM_THREADS=1;GLIBC_TUNABLES=glibc.malloc.tcache_count=0")
+
 # Thrust against the OpenMP backend: only in the Thrust executables.
 set(thrust_only_srcs test_cross_backend.cpp)
 
