@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One device call: configure and build everything with CUDA (sm_90), run the whole test suite
 # (CPU backends and the CUDA one), then the requested benchmark suite. Output under $OUT.
-#   bash benchmarks/gpu_session.sh [probe] [bg-build] [tests] [sanitize] [profile] [profile-warm] [moduli] [moduli-probe] [paper] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
+#   bash benchmarks/gpu_session.sh [probe] [soak] [bg-build] [tests] [sanitize] [profile] [profile-warm] [moduli] [moduli-probe] [paper] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
 #   suites: see benchmarks/run_all.py. REBUILD=0 skips even the incremental build of an existing build-gpu; DEADLINE=S
 #   gives a study without a budget the time left of S seconds from the start; SKIP="a.jsonl ..."
 #   continues a study, skipping the runs those files hold. moduli: MODULI_PHI, MODULI_RULES,
@@ -84,6 +84,18 @@ for s in "$@"; do
           -o "$OUT/probe_$be.h5" --json > "$OUT/probe_$be.jsonl" 2> "$OUT/probe_$be.err"
         echo "probe $be rc=$? $(( $(date +%s) - t )) s"; cut -c1-900 "$OUT/probe_$be.jsonl"; tail -3 "$OUT/probe_$be.err"
       done;;
+    soak) # issue 17: SOAK_COUNT (200) packings back to back in one process on CUDA
+      # (benchmarks/bench_soak.cpp: N 384, alpha 4, phi 0.65, bulk,shear every 10th; glibc's tcache
+      # off so the heap in use is exact), host and device memory after each; the per-packing lines
+      # in $OUT/soak_cuda.jsonl, the summary (growth after the 10-packing warm-up, pass) printed.
+      # SOAK_TIMEOUT (s, 400); SOAK_ARGS: more key=value options (e.g. respond_every=20);
+      # TARGETS="bench_soak_cuda" builds it alone. Timed out: the 10th and the last line instead.
+      t=$(date +%s)
+      GLIBC_TUNABLES=glibc.malloc.tcache_count=0 timeout "${SOAK_TIMEOUT:-400}" build-gpu/benchmarks/bench_soak_cuda \
+        "${SOAK_COUNT:-200}" 384 4 0.65 "$OUT/soak_cuda.jsonl" ${SOAK_ARGS:-} > "$OUT/soak_cuda.summary" 2> "$OUT/soak_cuda.err"
+      echo "soak cuda rc=$? $(( $(date +%s) - t )) s (124: timed out; 1: failed), $(cat "$OUT/soak_cuda.jsonl" 2>/dev/null | wc -l) packings"
+      if [ -s "$OUT/soak_cuda.summary" ]; then cat "$OUT/soak_cuda.summary"; else sed -n '10p;$p' "$OUT/soak_cuda.jsonl" 2>/dev/null; fi
+      tail -3 "$OUT/soak_cuda.err";;
     bg-build) # build BG_TARGETS (default: the CUDA tests and benchmarks) at low priority while the
       # steps after this one run; killed at the end of the call if unfinished (a warm machine keeps
       # the objects for the next call)
