@@ -67,6 +67,44 @@ TEST_CASE("same seed, same threads: bit-identical packing", "[minimize][determin
     REQUIRE(test_harness::bit_identical(run(), run()));
 }
 
+// Copies of one Thrust backend share its cache of CUDA graphs, keyed by the Verlet list's
+// capture generation; a graph holds the arrays of the minimiser it was captured on. With
+// generations that restarted at 0 in every list, the second minimiser below replayed the
+// first one's graphs (on CUDA; the CPU backends capture nothing, so there it passes anyway).
+TEST_CASE("two minimisers on copies of one backend: each ends in its own packing", "[minimize][determinism]")
+{
+    minimize::MinimizeParams<double> prm;
+    prm.max_steps = 300; // a few batches of captured steps; converging is not the point
+    auto const a = test_harness::random_scene(256, 2, 0.6, 7), b = test_harness::random_scene(256, 2, 0.6, 8);
+    auto alone = [&](Packing<double> const& p) {
+        minimize::Minimizer<TestBackend> m(make_test_backend(), p, prm);
+        m.minimize();
+        return m.packing();
+    };
+    auto const be = make_test_backend();
+    minimize::Minimizer<TestBackend> ma(be, a, prm), mb(be, b, prm);
+    ma.minimize();
+    mb.minimize();
+    REQUIRE(test_harness::bit_identical(ma.packing(), alone(a)));
+    REQUIRE(test_harness::bit_identical(mb.packing(), alone(b)));
+}
+
+TEST_CASE("capture generations are unique in the process (copies included)", "[minimize]")
+{
+    neighbor::CaptureGeneration g1, g2;
+    auto const before = g1.value();
+    neighbor::CaptureGeneration g3 = g1; // a copy has arrays of its own: a number of its own
+    g2 = g1;
+    REQUIRE(g1.value() == before);
+    REQUIRE(g1.value() != g2.value());
+    REQUIRE(g1.value() != g3.value());
+    REQUIRE(g2.value() != g3.value());
+    g1.advance();
+    REQUIRE(g1.value() != before);
+    REQUIRE(g1.value() != g2.value());
+    REQUIRE(g1.value() != g3.value());
+}
+
 TEST_CASE("a run restored from a checkpoint continues bit for bit, rods as given or in cell order",
           "[minimize][determinism]")
 {

@@ -17,6 +17,7 @@
 #include "scpack/geometry/spherocylinder.hpp"
 #include "scpack/kernels/contact_tally.hpp" // CountNeighbors
 #include "scpack/kernels/neighbor_kernels.hpp"
+#include "scpack/neighbor/capture_generation.hpp"
 #include "scpack/neighbor/cell_grid.hpp"
 
 namespace scpack::neighbor
@@ -66,13 +67,14 @@ template <class Backend, class Real> class VerletList
                        "scpack::Minimizer: neighbour lists too large for 32-bit indices (N x list capacity)");
         be.resize(nbr_count_, n_);
         be.resize(nbr_list_, n_ * std::size_t(nbr_cap_));
-        ++generation_;
+        generation_.advance();
     }
 
     // Changes whenever the buffers, the grid or its box, or a build option change. The passes
     // hold all of these by value, so a backend replays launches it captured (run_steps) only
-    // within one generation; a box change always comes through setup().
-    std::uint64_t generation() const { return generation_; }
+    // within one generation; a box change always comes through setup(). No other list of the
+    // process, a copy included, ever has the same value (capture_generation.hpp).
+    std::uint64_t generation() const { return generation_.value(); }
 
     // Largest centre distance at which two rods can be listed as neighbours.
     Real reach() const { return Real(2) * h_max_ + d_max_ + skin_; }
@@ -160,12 +162,12 @@ template <class Backend, class Real> class VerletList
     void set_cell_culling(bool on)
     {
         cull_cells_ = on;
-        ++generation_;
+        generation_.advance();
     }
     void set_tip_prefilter(bool on)
     {
         tip_prefilter_ = on;
-        ++generation_;
+        generation_.advance();
     }
 
   private:
@@ -175,7 +177,7 @@ template <class Backend, class Real> class VerletList
     int cells_ = 0, cell_cap_ = 0, nbr_cap_ = 0, build_lanes_ = 1;
     bool cull_cells_ = true;
     bool tip_prefilter_ = true;
-    std::uint64_t generation_ = 0;
+    CaptureGeneration generation_; // unique in the process (capture_generation.hpp)
     DVec<int> cell_count_, cell_binned_, cell_slots_, nbr_count_, nbr_list_, flags_;
     DVec<Vec3<Real>> ref_pos_, ref_axis_;
 };
