@@ -11,12 +11,16 @@
 // tfe=0|1 (CUDA: for_each through Thrust's for_each_n instead of one thread per index),
 // cull=0|1 (skip stencil cells that cannot hold a neighbour), tip=0|1 (reject a neighbour
 // candidate by its centre's distance from the backbone before the exact distance), sort=0|1
-// (rods in cell order on the device; default automatic, from 1024 rods).
+// (rods in cell order on the device; default automatic, from 1024 rods); converge only:
+// then=RULE:ANGLE,... minimises again from the final packing under each rule in turn (e.g.
+// then=two_point:0.03,exact: the exact geometry's minimum next to the first rule's packing;
+// steps and seconds are the sums, status converged only if every stage converged).
 // Prints one JSON object per run (collected by benchmarks/run_all.py and study.py).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <string>
 
 #include "scpack/scpack.hpp"
@@ -60,6 +64,20 @@ struct Options
     }
 };
 
+// rule=/theta= (or a then= stage's RULE:ANGLE) into the contact parameters; two_point's
+// parameter is its own (contact.two_point_angle), and theta= sets it for that rule
+template <class Params> void set_rule(Params& prm, std::string const& rule, double theta)
+{
+    using geometry::NearParallelRule;
+    prm.contact.near_parallel.rule = rule == "exact"       ? NearParallelRule::exact
+                                     : rule == "smooth"    ? NearParallelRule::smooth_theta
+                                     : rule == "miss"      ? NearParallelRule::lateral_miss
+                                     : rule == "two_point" ? NearParallelRule::two_point
+                                                           : NearParallelRule::linear_theta;
+    prm.contact.near_parallel.theta_thres = decltype(prm.contact.near_parallel.theta_thres)(theta);
+    prm.contact.near_parallel.two_point_angle = prm.contact.near_parallel.theta_thres;
+}
+
 template <class Real, class Policy>
 int run(std::string const& mode, init::RandomPackingSpec const& spec, long long warmup, long long timed,
         long long max_steps, int threads, int group, Options const& o)
@@ -78,14 +96,7 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
         prm.max_steps = max_steps;
     std::string const rule = o.str("rule", "linear");
     using geometry::NearParallelRule;
-    prm.contact.near_parallel.rule = rule == "exact"       ? NearParallelRule::exact
-                                     : rule == "smooth"    ? NearParallelRule::smooth_theta
-                                     : rule == "miss"      ? NearParallelRule::lateral_miss
-                                     : rule == "two_point" ? NearParallelRule::two_point
-                                                           : NearParallelRule::linear_theta;
-    prm.contact.near_parallel.theta_thres = Real(o.num("theta", double(prm.contact.near_parallel.theta_thres)));
-    // two_point's parameter is its own (contact.two_point_angle); theta= sets it for that rule
-    prm.contact.near_parallel.two_point_angle = prm.contact.near_parallel.theta_thres;
+    set_rule(prm, rule, o.num("theta", double(prm.contact.near_parallel.theta_thres)));
     prm.dt = Real(o.num("dt", double(prm.dt)));
     prm.policy.dt_max = Real(o.num("dtmax", double(prm.policy.dt_max)));
     prm.energy_rel_tol = Real(o.num("etol", double(prm.energy_rel_tol)));
@@ -131,14 +142,49 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
     }
     else
     {
-        auto const r = m.minimize();
+        auto r = m.minimize();
+        // then=: the later stages, each from the packing the one before ended with
+        using M = minimize::Minimizer<Backend, Real, Policy>;
+        std::unique_ptr<M> later;
+        M* cur = &m;
+        auto status = r.status;
+        std::string stages;
+        for (std::string rest = o.str("then", ""); !rest.empty();)
+        {
+            std::string const stage = rest.substr(0, rest.find(','));
+            rest = rest.find(',') == std::string::npos ? "" : rest.substr(rest.find(',') + 1);
+            auto prm_s = prm;
+            std::size_t const colon = stage.find(':');
+            set_rule(prm_s, stage.substr(0, colon),
+                     colon == std::string::npos ? 0.0 : std::atof(stage.substr(colon + 1).c_str()));
+            later = std::make_unique<M>(be, cur->packing(), prm_s); // the argument is read before the reset
+            cur = later.get();
+            cur->set_cell_culling(o.num("cull", 1) != 0);
+            cur->set_tip_prefilter(o.num("tip", 1) != 0);
+            auto const rs = cur->minimize();
+            auto const os = observables::compute_observables(cur->packing(), cur->contacts(), 1.0);
+            char obs[160];
+            std::snprintf(obs, sizeof obs, ",\"z\":%.6f,\"f\":%.6f,\"p\":%.10e,\"mean_sq_overlap\":%.10e}", os.z, os.f,
+                          os.p, os.mean_sq_overlap);
+            stages += std::string(stages.empty() ? "" : ",") + "{\"stage\":\"" + stage + "\",\"status\":\"" +
+                      minimize::to_string(rs.status) + "\",\"steps\":" + std::to_string(rs.steps) + obs;
+            if (status == minimize::Status::converged)
+                status = rs.status; // the first stage that did not converge names the outcome
+            long long const steps = r.steps + rs.steps, rebuilds = r.rebuilds + rs.rebuilds, resets = r.resets + rs.resets;
+            double const secs = r.wall_seconds + rs.wall_seconds;
+            r = rs;
+            r.steps = steps, r.rebuilds = rebuilds, r.resets = resets, r.wall_seconds = secs;
+            r.steps_per_second = double(steps) / secs;
+        }
+        r.status = status;
         double const total = std::chrono::duration<double>(clock::now() - t_setup).count();
-        auto const c = m.contacts();
-        auto const o_model = observables::compute_observables(m.packing(), c, 1.0);
+        auto const c = cur->contacts();
+        auto const fin = cur->packing();
+        auto const o_model = observables::compute_observables(fin, c, 1.0);
         NearParallelRule const exact = NearParallelRule::exact;
-        auto const ce = m.contacts(&exact);
-        auto const o_exact = observables::compute_observables(m.packing(), ce, 1.0);
-        auto const xg = observables::exact_geometry_diagnostics(m.packing(), ce, o_model, o_exact);
+        auto const ce = cur->contacts(&exact);
+        auto const o_exact = observables::compute_observables(fin, ce, 1.0);
+        auto const xg = observables::exact_geometry_diagnostics(fin, ce, o_model, o_exact);
         std::printf("{\"mode\":\"converge\",\"backend\":\"%s\",\"device\":\"%s\",\"threads\":%d,\"precision\":\"%s\","
                     "\"policy\":\"%s\",\"rule\":\"%s\",\"theta\":%g,\"dt\":%g,\"dtmax\":%g,\"etol\":%g,\"rtol\":%g,"
                     "\"skin\":%g,\"n\":%d,\"alpha\":%g,\"phi\":%g,\"seed\":%llu,\"status\":\"%s\",\"steps\":%lld,"
@@ -148,7 +194,7 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
                     "\"resets\":%lld,",
                     Backend::name().c_str(), be.device().c_str(), be.threads(), prec, Policy::name, rule.c_str(),
                     double(prm.contact.near_parallel.theta_thres), double(prm.dt), double(prm.policy.dt_max),
-                    double(prm.energy_rel_tol), double(prm.residual_tol), double(m.params().skin), spec.n, spec.alpha,
+                    double(prm.energy_rel_tol), double(prm.residual_tol), double(cur->params().skin), spec.n, spec.alpha,
                     spec.phi, (unsigned long long)spec.seed, minimize::to_string(r.status), r.steps,
                     r.wall_seconds, total, r.steps_per_second, o_model.energy_per_particle,
                     o_exact.energy_per_particle, r.residual_force, r.residual_torque, o_model.z, o_model.z_e,
@@ -156,9 +202,9 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
         // the packing seen in the exact geometry (observables/exact_geometry.hpp)
         std::printf("\"energy_rel_error\":%.6e,\"exact_residual_force\":%.4e,\"exact_residual_torque\":%.4e,"
                     "\"z_exact\":%.6f,\"f_exact\":%.6f,\"p_exact\":%.10e,\"mean_sq_overlap\":%.10e,"
-                    "\"mean_sq_overlap_exact\":%.10e}\n",
+                    "\"mean_sq_overlap_exact\":%.10e,\"stages\":[%s]}\n",
                     xg.energy_rel_error, xg.residual_force, xg.residual_torque, o_exact.z, o_exact.f, o_exact.p,
-                    o_model.mean_sq_overlap, o_exact.mean_sq_overlap);
+                    o_model.mean_sq_overlap, o_exact.mean_sq_overlap, stages.c_str());
     }
     return 0;
 }

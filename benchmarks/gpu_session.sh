@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One device call: configure and build everything with CUDA (sm_90), run the whole test suite
 # (CPU backends and the CUDA one), then the requested benchmark suite. Output under $OUT.
-#   bash benchmarks/gpu_session.sh [probe] [bg-build] [tests] [sanitize] [profile] [profile-warm] [moduli] [moduli-probe] [paper] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
+#   bash benchmarks/gpu_session.sh [probe] [bg-build] [tests] [sanitize] [profile] [profile-warm] [moduli] [moduli-probe] [paper] [accuracy] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
 #   suites: see benchmarks/run_all.py. REBUILD=0 skips even the incremental build of an existing build-gpu; DEADLINE=S
 #   gives a study without a budget the time left of S seconds from the start; SKIP="a.jsonl ..."
 #   continues a study, skipping the runs those files hold. moduli: MODULI_PHI, MODULI_RULES,
@@ -126,6 +126,26 @@ for s in "$@"; do
       SCPACK_PLOT=0 bash campaigns/small/analyze.sh build-gpu/tools/sc_analyze/sc_analyze > "$OUT/paper_summary.txt" 2>&1
       tail -20 "$OUT/paper_summary.txt"; cp /tmp/paper/results/analysis.json "$OUT/paper_analysis.json"
       tar czf "$OUT/paper_packings.tar.gz" -C /tmp/paper --exclude '*.ckpt*' workspace; ls -la "$OUT/paper_packings.tar.gz";;
+    accuracy) # issue 16: the near-parallel rules against the exact geometry, ensembles over seeds
+      # on the four scenes of benchmarks/accuracy.py (alpha 4, 10, 20, 40), ACC_JOBS bench_fire_cuda at
+      # once on the GPU (4). ACC_VARIANTS (comma-separated; default below; they run in accuracy.py's
+      # ORDER, cheap first, so a budget cut keeps whole ensembles), ACC_SEEDS (1,2,3),
+      # ACC_ALPHAS (all), ACC_MAX_STEPS FIRE steps per run (200000; ACC_REF_MAX_STEPS, 400000,
+      # for the reference's runs: two_point below 0.1 rad, each annealed stage), ACC_TIMEOUT s per run (90); no run
+      # starts after ACC_BUDGET s (default: what DEADLINE leaves, less 15 s for the table; else 240),
+      # and one still running 10 s later is stopped. SKIP continues an earlier accuracy.jsonl.
+      # Needs build-gpu/benchmarks/bench_fire_cuda. Back: accuracy.jsonl, accuracy_run.log,
+      # accuracy.md (the table and the target per scene), accuracy.png where matplotlib is.
+      ab=${ACC_BUDGET:-$(( ${DEADLINE:-0} > 0 ? $(left) - 15 : 240 ))}; [ "$ab" -le 0 ] && ab=1
+      [ -x build-gpu/benchmarks/bench_fire_cuda ] || { echo "accuracy: no build-gpu/benchmarks/bench_fire_cuda"; continue; }
+      echo "accuracy: budget $ab s, ${ACC_JOBS:-4} jobs"; t=$(date +%s)
+      python3 benchmarks/accuracy.py run --bench build-gpu/benchmarks/bench_fire_cuda --out "$OUT/accuracy.jsonl" \
+        --jobs "${ACC_JOBS:-4}" --seeds "${ACC_SEEDS:-1,2,3}" ${ACC_ALPHAS:+--alphas "$ACC_ALPHAS"} --budget "$ab" \
+        --variants "${ACC_VARIANTS:-linear 0.1,smooth 0.1,miss 0.1,two_point 0.1,two_point 0.03,two_point 0.01,exact,two_point 0.1>0.03>0.01,linear 0.1>two_point 0.03>0.01}" \
+        --max-steps "${ACC_MAX_STEPS:-200000}" --ref-max-steps "${ACC_REF_MAX_STEPS:-400000}" --timeout "${ACC_TIMEOUT:-90}" \
+        $(for f in ${SKIP:-}; do echo --skip "$f"; done) 2> "$OUT/accuracy_run.log"
+      echo "accuracy run: $(( $(date +%s) - t )) s, $(wc -l < "$OUT/accuracy.jsonl") runs"; tail -2 "$OUT/accuracy_run.log" | cut -c1-200
+      python3 benchmarks/accuracy.py table --in "$OUT/accuracy.jsonl" --md "$OUT/accuracy.md" --png "$OUT/accuracy.png" 2>&1 | cut -c1-400 | tail -30;;
     study) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --quick --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study-full) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study=*) # study=ALPHAS[:BUDGET_S]: the full study on those alphas, seeds 1 and 2
