@@ -158,14 +158,16 @@ def run(a):
                 return
             p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
             live.add(p)
+        limit = min(a.timeout, left + 10)
         try:
-            stdout, stderr = p.communicate(timeout=min(a.timeout, left + 10))
+            stdout, stderr = p.communicate(timeout=limit)
             line = next((l for l in stdout.splitlines() if l.startswith("{")), None)
             r = json.loads(line) if line else {"error": f"exit {p.returncode}: {stderr.strip()[-300:]}"}
         except subprocess.TimeoutExpired:
             p.kill()
             p.communicate()
-            r = {"error": f"timeout after {min(a.timeout, left + 10):.0f} s"}
+            # stopped by the budget, not stalled: the table leaves it out (it runs again with --skip)
+            r = {"error": f"timeout after {limit:.0f} s" if limit == a.timeout else "stopped: budget spent"}
         with lock:
             live.discard(p)
             if stop:

@@ -21,6 +21,8 @@ def load(path):
     for line in open(path):
         if line.strip():
             r = json.loads(line)
+            if r.get("error", "").startswith("stopped"):  # cut by the budget: not a run of the ensemble
+                continue
             by.setdefault((r["scene"], r["variant"]), {})[r["seed"]] = r
             alpha[r["scene"]] = float(r["alpha"])
     return by, alpha
@@ -133,10 +135,11 @@ def table(a):
              f"measured with `jobs` processes at once. Errors: seed-to-seed standard errors; distances paired "
              f"by seed. Target: steps <= 1.5x {BASELINE}'s, dE/E_exact < 0.1 %, |z - z_ref| and |p - p_ref| "
              f"within {a.sigma:g} standard errors.", ""]
-    chart, verdicts = {}, {}
+    chart, verdicts, sources = {}, {}, {}
     for scene in scenes:
         (ref, source, made_of), cands = reference(by, scene, a.extrapolate, a.ref)
         stats = scene_stats(by, scene, ref)
+        sources[scene] = source.split(" (")[0]
         base = stats.get(BASELINE)
         means = lambda rf: ", ".join(f"{q} = {fmt({q: mean_err([r[q] for r in rf.values()])}, q, 5)}"
                                      for q in QUANTITIES)
@@ -162,7 +165,7 @@ def table(a):
     open(a.md, "w").write("\n".join(lines) + "\n")
     print("\n".join(target_lines(scenes, verdicts, chart)))
     if a.png:
-        draw(chart, a.png)
+        draw(chart, a.png, sources)
 
 
 def basin_lines(by, scene):
@@ -215,11 +218,12 @@ def target_lines(scenes, verdicts, chart):
     return out
 
 
-def draw(chart, png):
+def draw(chart, png, sources):
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+        from matplotlib.ticker import NullFormatter
     except ImportError:
         print(f"accuracy.py: no matplotlib here: {png} not drawn (draw it from the jsonl elsewhere)", file=sys.stderr)
         return
@@ -246,7 +250,10 @@ def draw(chart, png):
                     continue
                 mk = "o" if st.get("all") else "x"  # x: some seeds did not converge (their mean is biased)
                 ax.errorbar(x, y, xerr=xe if xe == xe else None, yerr=ye if ye == ye else None, fmt=mk,
-                            color=colour[name], capsize=3, label=name)
+                            color=colour[name], capsize=3, label=name,
+                            mfc="none" if st.get("made_of_ref") and key != "energy_rel_error" else None)
+            if key != "energy_rel_error" and not any(dkey in st for st in pts.values()):
+                ax.text(0.5, 0.5, "no reference", transform=ax.transAxes, ha="center", color="0.4")
             if BASELINE in pts:
                 ax.axvline(1.5 * pts[BASELINE]["steps"][0], color="0.5", ls="--", lw=0.8)
             if key == "energy_rel_error":
@@ -256,13 +263,15 @@ def draw(chart, png):
                 ax.set_yscale("symlog", linthresh=1e-4 if key == "rel_p" else 1e-3)
                 ax.set_ylim(bottom=0)
             ax.set_xscale("log")
+            ax.xaxis.set_minor_formatter(NullFormatter())
             ax.set_xlabel("FIRE steps to converge")
             ax.set_ylabel(label)
             if row == 0:
-                ax.set_title(scene, fontsize=9)
-    axes[0][-1].legend(fontsize=7)
+                ax.set_title(f"{scene}\nreference: {sources.get(scene, 'none')}", fontsize=8)
+    axes[-1][-1].legend(fontsize=7)
     fig.suptitle("near-parallel rules against the exact geometry; error bars: seed-to-seed standard errors\n"
-                 f"dashed: 1.5x the steps of {BASELINE}; dotted: 0.1 % energy error; x: not every seed converged "
-                 "(mean of the converged ones)", fontsize=9)
+                 f"dashed: 1.5x the steps of {BASELINE}; dotted: 0.1 % energy error\n"
+                 "x: not every seed converged (mean of the converged ones); hollow: the reference is made of it",
+                 fontsize=8)
     fig.tight_layout()
     fig.savefig(png, dpi=110)
