@@ -6,7 +6,7 @@ tighter run of the same rule.
     python3 benchmarks/accuracy.py run   --bench build-gpu/benchmarks/bench_fire_cuda --out acc.jsonl
                                          [--jobs K] [--alphas 4,10,20,40] [--seeds 1,2,3] [--budget S]
                                          [--max-steps N] [--timeout S] [--threads T] [--skip done.jsonl]
-                                         [--scene ALPHA:N:PHI ...] [--variants "linear 0.1,exact"]
+                                         [--scene ALPHA:N:PHI ...] [--variants "linear 0.1,exact"] [--dry-run]
     python3 benchmarks/accuracy.py table --in acc.jsonl --md acc.md [--png acc.png] [--sigma 2]
                                          [--ref auto|exact|direct|annealed] [--extrapolate linear|smallest]
 
@@ -56,6 +56,8 @@ VARIANTS = {
     "linear 0.1": {"rule": "linear", "theta": "0.1"},  # the paper's blend, the default
     "linear 0.05": {"rule": "linear", "theta": "0.05"},
     "linear 0.02": {"rule": "linear", "theta": "0.02"},
+    "linear 0.2": {"rule": "linear", "theta": "0.2"},
+    "linear 0.3": {"rule": "linear", "theta": "0.3"},
     "smooth 0.1": {"rule": "smooth", "theta": "0.1"},
     "miss 0.1": {"rule": "miss", "theta": "0.1"},
     "miss 0.03": {"rule": "miss", "theta": "0.03"},
@@ -74,11 +76,13 @@ VARIANTS = {
 ANNEALED_REF = "two_point 0.1>0.03>0.01"
 # run order, cheap to expensive (RESULTS 3, 3b: the blends at 0.1 converge in about the default's
 # steps, two_point takes more as its angle falls, exact mostly runs to the cap), except that
-# two_point's two largest angles, the least the reference needs, come before the blends that
-# ran to the cap in the study (miss 0.1 in 3 of 7 scenes, linear 0.02 in 2)
-ORDER = ["linear 0.1", "smooth 0.1", "linear 0.05", "two_point 0.1", "two_point 0.03", ANNEALED_REF,
-         "linear 0.1>two_point 0.03>0.01", "miss 0.1", "linear 0.02", "miss 0.03", "two_point 0.01", "exact",
-         "two_point 0.003"]
+# two_point's two largest angles and the annealed variants, what the reference needs, come
+# before the blends that ran to the cap or took 3x the steps in the study (miss 0.1 in 3 of 7
+# scenes, linear 0.3, linear 0.02 in 2)
+ORDER = ["linear 0.1", "smooth 0.1", "linear 0.05", "linear 0.2", "two_point 0.1", "two_point 0.03", ANNEALED_REF,
+         "linear 0.1>two_point 0.03>0.01", "miss 0.1", "linear 0.3", "linear 0.02", "miss 0.03", "two_point 0.01",
+         "exact", "two_point 0.003"]
+assert set(ORDER) == set(VARIANTS), "every variant has its place in the run order"
 BASELINE = "linear 0.1"  # the target's cost yardstick: the paper's blend at theta_thres = 0.1
 QUANTITIES = ["z", "f", "p", "mean_sq_overlap"]
 
@@ -125,6 +129,11 @@ def run(a):
                 if "status" in r:
                     done.add((r["variant"], r["scene"], r["seed"]))
     todo = [j for j in jobs_in_order(a) if (j[0], scene_name(*j[1]), j[2]) not in done]
+    if a.dry_run:  # the plan: what would run, in which order, with which cap
+        for name, (alpha, n, phi), seed in todo:
+            cap = a.ref_max_steps if a.ref_max_steps and is_reference_variant(name) else a.max_steps
+            print(f"{name:32s} {scene_name(alpha, n, phi):28s} seed {seed}  cap {cap}")
+        return
     lock, running = threading.Lock(), [0]
     live, stop = set(), []  # the bench_fire processes running; the signal that stops the run
 
@@ -208,6 +217,7 @@ def main():
     r.add_argument("--threads", type=int, default=0, help="OpenMP threads of each bench_fire_omp (0: its default)")
     r.add_argument("--budget", type=float, default=0, help="no run starts after this many seconds")
     r.add_argument("--skip", action="append", default=[], help="jsonl of finished runs (repeatable)")
+    r.add_argument("--dry-run", action="store_true", help="print the runs in their order, run nothing")
     r.add_argument("--scene", action="append", default=[], help="ALPHA:N:PHI, repeatable; replaces the study scenes")
     r.add_argument("--variants", type=lambda s: [v.strip() for v in s.split(",") if v.strip()], default=[])
     t = sub.add_parser("table")

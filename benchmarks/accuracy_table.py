@@ -129,6 +129,8 @@ def fmt(st, q, digits=3):
 def table(a):
     by, alpha_of = load(a.inp)
     scenes = sorted(alpha_of, key=lambda s: (alpha_of[s], s))
+    if not scenes:
+        sys.exit(f"accuracy.py table: {a.inp} holds no finished run (runs cut by the budget are left out)")
     head = ("| variant | conv. | FIRE steps | x linear 0.1 | wall s (jobs) | dE/E_exact | exact res. F | "
             "exact res. tau | " + " | ".join(f"{q}: mean +- se (dist. +- se)" for q in QUANTITIES) + " |")
     lines = [f"Cost: FIRE steps (the same under any --jobs); wall seconds of the whole process beside them, "
