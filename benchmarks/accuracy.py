@@ -9,6 +9,7 @@ tighter run of the same rule.
                                          [--scene ALPHA:N:PHI ...] [--variants "linear 0.1,exact"] [--dry-run]
     python3 benchmarks/accuracy.py table --in acc.jsonl --md acc.md [--png acc.png] [--sigma 2]
                                          [--ref auto|exact|direct|annealed] [--extrapolate linear|smallest]
+                                         [--ref-residual R]
 
 `run`: bench_fire converge once per (scene, variant, seed), one JSON line each: bench_fire's
 line (FIRE `steps`, the minimisation's `seconds`, the model's observables and the packing's
@@ -31,7 +32,8 @@ the means from the reference with its standard error. Reference (--ref auto: the
 that converged on every seed): `exact`; two_point's direct runs at its two smallest angles,
 extrapolated linearly in the angle to 0 (--extrapolate smallest: the smallest as it is); the
 annealed two_point (ANNEALED_REF: two_point 0.1's packing minimised again at 0.03, then 0.01),
-its last two stages extrapolated to 0. Every candidate's means are listed. Distances are paired
+its last two stages extrapolated to 0 (--ref-residual R: a reference run that reached its cap
+with both residuals below R counts as converged). Every candidate's means are listed. Distances are paired
 by seed (every variant starts from the same random packing of a seed), so their error is the
 seed-to-seed standard error of the per-seed differences. The annealed variants also give, paired
 with the direct run of their first rule, the in-basin shift: how far a rule's own packings move
@@ -228,6 +230,9 @@ def main():
                    help="the reference: auto (the first of exact, direct, annealed that converged on every seed)")
     t.add_argument("--extrapolate", choices=["linear", "smallest"], default="linear",
                    help="two_point to angle 0: linear through the two smallest angles, or the smallest as it is")
+    t.add_argument("--ref-residual", type=float, default=0.0,
+                   help="the reference's runs that reached the cap count if both residuals are below this "
+                        "(0: converged runs only)")
     t.add_argument("--sigma", type=float, default=2.0, help="z and p within this many standard errors")
     a = ap.parse_args()
     if a.cmd == "run" and a.jobs < 1:

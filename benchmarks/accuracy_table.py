@@ -23,6 +23,8 @@ def load(path):
             r = json.loads(line)
             if r.get("error", "").startswith("stopped"):  # cut by the budget: not a run of the ensemble
                 continue
+            if r.get("stages"):  # annealed: the packing is the last stage's, and so is its status
+                r["status_all_stages"], r["status"] = r.get("status"), r["stages"][-1]["status"]
             by.setdefault((r["scene"], r["variant"]), {})[r["seed"]] = r
             alpha[r["scene"]] = float(r["alpha"])
     return by, alpha
@@ -32,41 +34,63 @@ def converged_everywhere(rows):
     return rows and all(r.get("status") == "converged" for r in rows.values())
 
 
+def usable(r, tol):
+    """A reference run: converged, or (tol > 0) stopped by the cap or a stall with both residuals <= tol:
+    the reference's runs reach their cap long after their z and p have settled (accuracy_cpu_here.md)."""
+    return r.get("status") == "converged" or (tol > 0 and r.get("status") in ("not_converged", "stalled")
+                                               and max(float(r["residual_force"]), float(r["residual_torque"])) <= tol)
+
+
+def usable_everywhere(rows, tol):
+    return rows and len(rows) >= 2 and all(usable(r, tol) for r in rows.values())
+
+
+def capped_note(rows_list, tol):
+    k = sum(r.get("status") != "converged" for rows in rows_list for r in rows.values())
+    return f"; {k} capped run(s) with residuals <= {tol:g} included" if k else ""
+
+
 def extrapolate(t1, v1, t2, v2, mode):
     """Linear in the angle through (t1, v1) and (t2, v2), t1 < t2, at 0 (mode smallest: v1)."""
     return v1 if mode == "smallest" else v1 - (v2 - v1) * t1 / (t2 - t1)
 
 
-def reference_candidates(by, scene, mode):
+def reference_candidates(by, scene, mode, tol=0.0):
     """name -> (per seed {q: value}, where it comes from), in the order of preference: exact where it
     converged on every seed; two_point's direct runs at its two smallest angles that converged on every
-    seed, extrapolated to 0; the annealed two_point's last two stages, extrapolated to 0."""
+    seed, extrapolated to 0; the annealed two_point's last two stages, extrapolated to 0. With tol > 0,
+    "converged" also takes the capped runs whose residuals are below tol (usable)."""
     out = {}
     ex = by.get((scene, "exact"))
     if converged_everywhere(ex) and len(ex) >= 2:
         out["exact"] = ({s: {q: float(r[q]) for q in QUANTITIES} for s, r in ex.items()}, "exact", ["exact"])
     tp = sorted((float(VARIANTS[v]["theta"]), by[(scene, v)], v) for v in VARIANTS
                 if v.startswith("two_point ") and "then" not in VARIANTS[v]
-                and converged_everywhere(by.get((scene, v))) and len(by[(scene, v)]) >= 2)
+                and usable_everywhere(by.get((scene, v)), tol))
     if len(tp) >= 2:
         (t1, r1, n1), (t2, r2, n2) = tp[0], tp[1]
         out["direct"] = ({s: {q: extrapolate(t1, float(r1[s][q]), t2, float(r2[s][q]), mode) for q in QUANTITIES}
                           for s in r1 if s in r2},
-                         f"two_point {t1:g}" + ("" if mode == "smallest" else f", {t2:g} extrapolated to 0"),
+                         f"two_point {t1:g}" + ("" if mode == "smallest" else f", {t2:g} extrapolated to 0")
+                         + capped_note([r1] if mode == "smallest" else [r1, r2], tol),
                          [n1] if mode == "smallest" else [n1, n2])
     an = by.get((scene, ANNEALED_REF))
-    if converged_everywhere(an) and len(an) >= 2:
+    # the stage before the last enters the extrapolation too: converged, or below tol where it says
+    before_last = lambda st: st["status"] == "converged" or (tol > 0 and "residual_force" in st and max(
+        float(st["residual_force"]), float(st["residual_torque"])) <= tol)
+    if usable_everywhere(an, tol) and all(len(r["stages"]) >= 2 and before_last(r["stages"][-2]) for r in an.values()):
         ang = [float(x.split(":")[1]) for x in VARIANTS[ANNEALED_REF]["then"].split(",")][-2:]
         out["annealed"] = ({s: {q: extrapolate(ang[1], float(r["stages"][-1][q]), ang[0], float(r["stages"][-2][q]),
                                                mode) for q in QUANTITIES} for s, r in an.items()},
                            f"{ANNEALED_REF}: stages {ang[1]:g}" + ("" if mode == "smallest" else
-                                                                  f", {ang[0]:g} extrapolated to 0"), [ANNEALED_REF])
+                                                                  f", {ang[0]:g} extrapolated to 0")
+                           + capped_note([an], tol), [ANNEALED_REF])
     return out
 
 
-def reference(by, scene, mode, which="auto"):
+def reference(by, scene, mode, which="auto", tol=0.0):
     """(per seed {q: value}, where it comes from, the variants it is made of), and all candidates."""
-    cands = reference_candidates(by, scene, mode)
+    cands = reference_candidates(by, scene, mode, tol)
     pick = next(iter(cands), None) if which == "auto" else which if which in cands else None
     if pick is None:
         why = "no candidate" if which == "auto" else f"--ref {which}: not"
@@ -139,7 +163,7 @@ def table(a):
              f"within {a.sigma:g} standard errors.", ""]
     chart, verdicts, sources = {}, {}, {}
     for scene in scenes:
-        (ref, source, made_of), cands = reference(by, scene, a.extrapolate, a.ref)
+        (ref, source, made_of), cands = reference(by, scene, a.extrapolate, a.ref, a.ref_residual)
         stats = scene_stats(by, scene, ref)
         sources[scene] = source.split(" (")[0]
         base = stats.get(BASELINE)

@@ -14,7 +14,8 @@
 // (rods in cell order on the device; default automatic, from 1024 rods); converge only:
 // then=RULE:ANGLE,... minimises again from the final packing under each rule in turn (e.g.
 // then=two_point:0.03,exact: the exact geometry's minimum next to the first rule's packing;
-// steps and seconds are the sums, status converged only if every stage converged).
+// steps and seconds are the sums, status converged only if every stage converged; each stage's
+// status, steps, z, f, p, <delta^2> and residuals in "stages").
 // Prints one JSON object per run (collected by benchmarks/run_all.py and study.py).
 #include <chrono>
 #include <cstdio>
@@ -163,9 +164,11 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
             cur->set_tip_prefilter(o.num("tip", 1) != 0);
             auto const rs = cur->minimize();
             auto const os = observables::compute_observables(cur->packing(), cur->contacts(), 1.0);
-            char obs[160];
-            std::snprintf(obs, sizeof obs, ",\"z\":%.6f,\"f\":%.6f,\"p\":%.10e,\"mean_sq_overlap\":%.10e}", os.z, os.f,
-                          os.p, os.mean_sq_overlap);
+            char obs[256];
+            std::snprintf(obs, sizeof obs,
+                          ",\"z\":%.6f,\"f\":%.6f,\"p\":%.10e,\"mean_sq_overlap\":%.10e,\"residual_force\":%.3e,"
+                          "\"residual_torque\":%.3e}",
+                          os.z, os.f, os.p, os.mean_sq_overlap, rs.residual_force, rs.residual_torque);
             stages += std::string(stages.empty() ? "" : ",") + "{\"stage\":\"" + stage + "\",\"status\":\"" +
                       minimize::to_string(rs.status) + "\",\"steps\":" + std::to_string(rs.steps) + obs;
             if (status == minimize::Status::converged)
