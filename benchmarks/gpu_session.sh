@@ -129,23 +129,30 @@ for s in "$@"; do
     accuracy) # issue 16: the near-parallel rules against the exact geometry, ensembles over seeds
       # on the four scenes of benchmarks/accuracy.py (alpha 4, 10, 20, 40), ACC_JOBS bench_fire_cuda at
       # once on the GPU (4). ACC_VARIANTS (comma-separated; default below; they run in accuracy.py's
-      # ORDER, cheap first, so a budget cut keeps whole ensembles), ACC_SEEDS (1,2,3),
-      # ACC_ALPHAS (all), ACC_MAX_STEPS FIRE steps per run (200000; ACC_REF_MAX_STEPS, 400000,
-      # for the reference's runs: two_point below 0.1 rad, each annealed stage), ACC_TIMEOUT s per run (90); no run
+      # ORDER, cheap first, so a budget cut keeps whole ensembles), ACC_SEEDS (1,2,3), ACC_ALPHAS
+      # (all), ACC_SCENES ("ALPHA:N:PHI ...", instead of the four), ACC_MAX_STEPS FIRE steps per run
+      # (200000; ACC_REF_MAX_STEPS, 400000, for the reference's runs: two_point below 0.1 rad, each
+      # annealed stage), ACC_TIMEOUT s per run (90), ACC_OMP_THREADS per process (2); no run
       # starts after ACC_BUDGET s (default: what DEADLINE leaves, less 15 s for the table; else 240),
       # and one still running 10 s later is stopped. SKIP continues an earlier accuracy.jsonl.
       # Needs build-gpu/benchmarks/bench_fire_cuda. Back: accuracy.jsonl, accuracy_run.log,
-      # accuracy.md (the table and the target per scene), accuracy.png where matplotlib is.
+      # accuracy.md (the table and the target per scene), accuracy_ref_residual.md (the same, capped
+      # reference runs with residuals below ACC_REF_RESIDUAL counted), accuracy.png where matplotlib is.
       ab=${ACC_BUDGET:-$(( ${DEADLINE:-0} > 0 ? $(left) - 15 : 240 ))}; [ "$ab" -le 0 ] && ab=1
       [ -x build-gpu/benchmarks/bench_fire_cuda ] || { echo "accuracy: no build-gpu/benchmarks/bench_fire_cuda"; continue; }
       echo "accuracy: budget $ab s, ${ACC_JOBS:-4} jobs"; t=$(date +%s)
+      # host-side OpenMP of K processes at once: few threads each, idle ones not spinning (README, Threads)
+      OMP_NUM_THREADS=${ACC_OMP_THREADS:-2} GOMP_SPINCOUNT=1000 \
       python3 benchmarks/accuracy.py run --bench build-gpu/benchmarks/bench_fire_cuda --out "$OUT/accuracy.jsonl" \
         --jobs "${ACC_JOBS:-4}" --seeds "${ACC_SEEDS:-1,2,3}" ${ACC_ALPHAS:+--alphas "$ACC_ALPHAS"} --budget "$ab" \
         --variants "${ACC_VARIANTS:-linear 0.1,smooth 0.1,miss 0.1,two_point 0.1,two_point 0.03,two_point 0.01,exact,two_point 0.1>0.03>0.01,linear 0.1>two_point 0.03>0.01}" \
         --max-steps "${ACC_MAX_STEPS:-200000}" --ref-max-steps "${ACC_REF_MAX_STEPS:-400000}" --timeout "${ACC_TIMEOUT:-90}" \
-        $(for f in ${SKIP:-}; do echo --skip "$f"; done) 2> "$OUT/accuracy_run.log"
+        $(for f in ${SKIP:-}; do echo --skip "$f"; done) $(for sc in ${ACC_SCENES:-}; do echo --scene "$sc"; done) 2> "$OUT/accuracy_run.log"
       echo "accuracy run: $(( $(date +%s) - t )) s, $(wc -l < "$OUT/accuracy.jsonl") runs"; tail -2 "$OUT/accuracy_run.log" | cut -c1-200
-      python3 benchmarks/accuracy.py table --in "$OUT/accuracy.jsonl" --md "$OUT/accuracy.md" --png "$OUT/accuracy.png" 2>&1 | cut -c1-400 | tail -30;;
+      python3 benchmarks/accuracy.py table --in "$OUT/accuracy.jsonl" --md "$OUT/accuracy.md" --png "$OUT/accuracy.png" 2>&1 | cut -c1-400 | tail -30
+      # the same with reference runs that reached their cap at residuals below ACC_REF_RESIDUAL (0.05)
+      python3 benchmarks/accuracy.py table --in "$OUT/accuracy.jsonl" --md "$OUT/accuracy_ref_residual.md" \
+        --ref-residual "${ACC_REF_RESIDUAL:-0.05}" > /dev/null 2>&1; grep -h "^Reference" "$OUT/accuracy.md" "$OUT/accuracy_ref_residual.md" | cut -c1-300;;
     study) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --quick --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study-full) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study=*) # study=ALPHAS[:BUDGET_S]: the full study on those alphas, seeds 1 and 2
