@@ -84,13 +84,17 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
         long long max_steps, int threads, int group, Options const& o)
 {
     double const mem0 = device_used_gb();
-    Backend be(threads);
+    auto const make_backend = [&] {
+        Backend b(threads);
 #if defined(SCPACK_BENCH_THRUST)
-    be.set_group_size(group);
-    be.set_tile_lanes(int(o.num("lanes", 0)));
-    be.set_fuse_reductions(o.num("fuse", 1) != 0);
-    be.set_thrust_for_each(o.num("tfe", 0) != 0);
+        b.set_group_size(group);
+        b.set_tile_lanes(int(o.num("lanes", 0)));
+        b.set_fuse_reductions(o.num("fuse", 1) != 0);
+        b.set_thrust_for_each(o.num("tfe", 0) != 0);
 #endif
+        return b;
+    };
+    Backend be = make_backend();
     auto const packing = init::random_packing<Real>(spec);
     minimize::MinimizeParams<Real, Policy> prm;
     if (max_steps > 0)
@@ -158,7 +162,10 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
             std::size_t const colon = stage.find(':');
             set_rule(prm_s, stage.substr(0, colon),
                      colon == std::string::npos ? 0.0 : std::atof(stage.substr(colon + 1).c_str()));
-            later = std::make_unique<M>(be, cur->packing(), prm_s); // the argument is read before the reset
+            // a backend of its own: copies of a CUDA backend share its cache of step graphs, keyed by
+            // the Verlet list's generation, which a new Minimizer's list starts again from 0, so on
+            // a copy of `be` this stage would replay graphs captured on the last one's arrays
+            later = std::make_unique<M>(make_backend(), cur->packing(), prm_s); // read before the reset
             cur = later.get();
             cur->set_cell_culling(o.num("cull", 1) != 0);
             cur->set_tip_prefilter(o.num("tip", 1) != 0);
