@@ -23,6 +23,8 @@ def load(path):
             r = json.loads(line)
             if r.get("error", "").startswith("stopped"):  # cut by the budget: not a run of the ensemble
                 continue
+            if "then" in VARIANTS.get(r["variant"], {}) and "status" in r and not r.get("stages"):
+                r = {**r, "status": "error", "error": "bench_fire without then= (an older build): not annealed"}
             if r.get("stages"):  # annealed: the packing is the last stage's, and so is its status
                 r["status_all_stages"], r["status"] = r.get("status"), r["stages"][-1]["status"]
             by.setdefault((r["scene"], r["variant"]), {})[r["seed"]] = r
