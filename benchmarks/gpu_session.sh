@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # One device call: configure and build everything with CUDA (sm_90), run the whole test suite
 # (CPU backends and the CUDA one), then the requested benchmark suite. Output under $OUT.
-#   bash benchmarks/gpu_session.sh [probe] [bg-build] [tests] [sanitize] [profile] [profile-warm] [moduli] [moduli-probe] [paper] [accuracy] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
+#   bash benchmarks/gpu_session.sh [probe] [bg-build] [tests] [sanitize] [profile] [profile-warm] [moduli] [moduli-probe] [paper] [study | study-full | study=ALPHAS[:BUDGET_S]] [suite ...]
 #   suites: see benchmarks/run_all.py. REBUILD=0 skips even the incremental build of an existing build-gpu; DEADLINE=S
 #   gives a study without a budget the time left of S seconds from the start; SKIP="a.jsonl ..."
 #   continues a study, skipping the runs those files hold. moduli: MODULI_PHI, MODULI_RULES,
 #   MODULI_FROM_OMP=0 (no --from on the CPU). TARGETS="a b" builds only those
 #   targets (e.g. "scpack_tests_cuda bench_fire_cuda" with the step tests-cuda: the GPU suite
 #   alone, when little device time is left; CI runs the CPU ones).
+#   accuracy: issue 16's ensembles of every near-parallel rule (benchmarks/accuracy.py; its ACC_*
+#   variables in its case below).
 set -uo pipefail
 OUT=${OUT:-/tmp/out}; mkdir -p "$OUT"
 T0=$(date +%s)
