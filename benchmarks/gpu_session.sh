@@ -128,6 +128,7 @@ for s in "$@"; do
       SCPACK_PLOT=0 bash campaigns/small/analyze.sh build-gpu/tools/sc_analyze/sc_analyze > "$OUT/paper_summary.txt" 2>&1
       tail -20 "$OUT/paper_summary.txt"; cp /tmp/paper/results/analysis.json "$OUT/paper_analysis.json"
       tar czf "$OUT/paper_packings.tar.gz" -C /tmp/paper --exclude '*.ckpt*' workspace; ls -la "$OUT/paper_packings.tar.gz";;
+    study) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --quick --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     accuracy) # issue 16: the near-parallel rules against the exact geometry, ensembles over seeds
       # on the four scenes of benchmarks/accuracy.py (alpha 4, 10, 20, 40), ACC_JOBS bench_fire_cuda at
       # once on the GPU (4). ACC_VARIANTS (comma-separated; default below; they run in accuracy.py's
@@ -155,7 +156,6 @@ for s in "$@"; do
       # the same with reference runs that reached their cap at residuals below ACC_REF_RESIDUAL (0.05)
       python3 benchmarks/accuracy.py table --in "$OUT/accuracy.jsonl" --md "$OUT/accuracy_ref_residual.md" \
         --ref-residual "${ACC_REF_RESIDUAL:-0.05}" > /dev/null 2>&1; grep -h "^Reference" "$OUT/accuracy.md" "$OUT/accuracy_ref_residual.md" | cut -c1-300;;
-    study) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --quick --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study-full) python3 benchmarks/study.py run --bench build-gpu/benchmarks/bench_fire_cuda --out "$OUT/study.jsonl" 2>&1 | tail -5;;
     study=*) # study=ALPHAS[:BUDGET_S]: the full study on those alphas, seeds 1 and 2
       spec=${s#study=}; al=${spec%%:*}; bud=${spec#*:}; [ "$bud" = "$spec" ] && bud=$(left); [ "$bud" -le 0 ] && bud=1
