@@ -94,16 +94,24 @@ def _load_hdf5(p: str):
         f = h5py.File(p, "r")
     except OSError as e:
         raise ScpackError(f"{p}: cannot be opened as HDF5, truncated or damaged ({e})") from None
+    # h5py on a damaged file that did not crash it (the probe's child may have failed cleanly on
+    # the same read: that is this process's to report), from the format attribute on: OSError,
+    # KeyError, ValueError, TypeError, and RuntimeError for a damaged symbol table or attribute
+    # header (tests/tools/fuzz_python.py found them)
     with f:
-        fmt = plain(f.attrs.get("format"))
-        if fmt is None:
-            raise ScpackError(f"{p}: an HDF5 file without a 'format' attribute: not a file sc_jam wrote")
-        if fmt == "scpack-checkpoint":
-            raise ScpackError(f"{p}: an sc_jam checkpoint (the state of a run, for --resume), not a packing: "
-                              f"continue the run with 'sc_jam --resume {p}', or load the packing file it wrote")
-        if fmt != packing.FORMAT:
-            raise ScpackError(f"{p}: format '{fmt}', not {packing.FORMAT}: not a packing file of sc_jam")
         try:
-            return packing.read_packing(p, f)
-        except (OSError, KeyError, ValueError, TypeError) as e:  # h5py on a damaged file that did not crash it
+            return _read_packing(p, f)
+        except (OSError, KeyError, ValueError, TypeError, RuntimeError) as e:
             raise ScpackError(f"{p}: cannot be read, a damaged file ({type(e).__name__}: {e})") from None
+
+
+def _read_packing(p: str, f: h5py.File):
+    fmt = plain(f.attrs.get("format"))
+    if fmt is None:
+        raise ScpackError(f"{p}: an HDF5 file without a 'format' attribute: not a file sc_jam wrote")
+    if fmt == "scpack-checkpoint":
+        raise ScpackError(f"{p}: an sc_jam checkpoint (the state of a run, for --resume), not a packing: "
+                          f"continue the run with 'sc_jam --resume {p}', or load the packing file it wrote")
+    if fmt != packing.FORMAT:
+        raise ScpackError(f"{p}: format '{fmt}', not {packing.FORMAT}: not a packing file of sc_jam")
+    return packing.read_packing(p, f)

@@ -20,6 +20,7 @@ import h5py
 import numpy as np
 
 from .errors import ScpackError
+from .packing_check import check
 from .record import Record, from_json, plain
 
 FORMAT = "scpack-packing"
@@ -30,6 +31,8 @@ def read_group(group: h5py.Group, name: str = "") -> Record:
     """Every dataset and sub-group of `group`, strings as str, scalars as Python numbers."""
     items, units = {}, {}
     for key, obj in group.items():
+        if obj is None:  # h5py's answer for a soft or external link to nothing
+            raise ValueError(f"{group.name.rstrip('/')}/{key}: a link to nothing")
         if isinstance(obj, h5py.Group):
             items[key] = read_group(obj, key)
             continue
@@ -82,8 +85,9 @@ class Packing:
 
     def __repr__(self):
         where = repr(self.path) if self.path is not None else "(in memory)"
-        return (f"<scpack.Packing {where}: N {self.n}, alpha {self.alpha_value:g}, "
-                f"status {self.status}, z {self.observables.get('z', float('nan')):.4g}>")
+        z = self.observables.get("z", float("nan"))  # not checked by load: shown whatever it holds
+        z = f"{z:.4g}" if _is_real(z) else repr(z)
+        return f"<scpack.Packing {where}: N {self.n}, alpha {self.alpha_value:g}, status {self.status}, z {z}>"
 
     @property
     def units(self) -> dict:
@@ -137,9 +141,10 @@ class Packing:
     @property
     def alpha_value(self) -> float:
         """The aspect ratio: ``scene.alpha`` of the stored config, else the median l/d."""
-        cfg = self.config_resolved
-        if cfg is not None and "scene" in cfg and "alpha" in cfg["scene"]:
-            return float(cfg["scene"]["alpha"])
+        cfg = self.config_resolved  # load checks it is a JSON object, not what it holds
+        scene = cfg.get("scene") if cfg is not None else None
+        if isinstance(scene, dict) and _is_real(scene.get("alpha")):
+            return float(scene["alpha"])
         return float(np.median(self.length / self.diameter))
 
     def species(self):
@@ -227,7 +232,7 @@ class Packing:
             return out
         for kind, m in (("bulk", "K"), ("shear", "mu")):
             s = self.response.get(kind)
-            if s is None:
+            if not isinstance(s, Record):  # absent (or a dataset of that name: not a series)
                 continue
             for key in (m, m + "_err", m + "_s", m + "_s_err"):
                 if key in s:
@@ -236,7 +241,7 @@ class Packing:
 
 
 def _json_of(config: Record | None, key: str):
-    if config is None or key not in config:
+    if config is None or not isinstance(config.get(key), str):  # load checks only /config/resolved
         return None
     try:
         return from_json(json.loads(config[key]), key)
@@ -244,142 +249,14 @@ def _json_of(config: Record | None, key: str):
         return None
 
 
+def _is_real(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
 def axis_of(q: np.ndarray) -> np.ndarray:
     """Rotate e_z by unit quaternions (w, x, y, z): the third column of the rotation matrix."""
     w, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
     return np.stack([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)], axis=1)
-
-
-# Datasets a packing must have, with their shapes ("N" rods, "M" contacts, an int a fixed width).
-_REQUIRED = {
-    "particles/position": ("N", 3),
-    "particles/quaternion": ("N", 4),
-    "particles/diameter": ("N",),
-    "particles/length": ("N",),
-    "box/edge": (),
-    "box/shear_strain": (),
-    "contacts/i": ("M",),
-    "contacts/j": ("M",),
-    "contacts/end_i": ("M",),
-    "contacts/end_j": ("M",),
-    "contacts/overlap": ("M",),
-    "contacts/force": ("M", 3),
-    "contacts/com_separation": ("M", 3),
-}
-_OPTIONAL = {"particles/axis": ("N", 3)}  # checked where present
-_INTEGERS = {"contacts/i", "contacts/j", "contacts/end_i", "contacts/end_j"}
-_FINITE = ("particles/position", "particles/quaternion", "particles/axis", "particles/diameter", "particles/length",
-           "box/edge", "box/shear_strain", "contacts/overlap", "contacts/force", "contacts/com_separation")
-_GROUPS = ("particles", "box", "contacts", "observables", "run")
-# per step of a response series: (S,) or (S, 3, 3), S = len(strain)
-_SERIES = ("strain", "p", "p_s", "sigma", "sigma_s", "P", "P_side", "z", "z_e", "z_s", "f", "dz", "E", "volume",
-           "edge", "box_strain", "N_c", "made", "broken", "steps", "residual_force", "residual_torque", "status",
-           "branch")
-# sc_jam writes unit quaternions and axes to double precision; 1e-6 allows another writer's
-# rounding and still refuses a spoiled row (as sc_jam's own reader, tools/sc_jam/input.cpp)
-_UNIT_TOL = 1e-6
-
-
-def check(path: str, f: h5py.File):
-    """Refuse a packing file that is not whole and sane, as sc_jam's and sc_analyze's readers do
-    (docs/hostile_files.md): a missing group or dataset, a wrong shape or type, NaN/Inf in the rods,
-    the box or the contacts, non-unit quaternions or axes, diameters <= 0, lengths < 0, no rods,
-    contact indices out of range, a stored config that is not JSON, a response series of unequal
-    lengths. The message is one line, "PATH: /DATASET: why"."""
-
-    def fail(where, why):
-        raise ScpackError(f"{path}: /{where}: {why}")
-
-    for g in _GROUPS:
-        if g not in f or not isinstance(f[g], h5py.Group):
-            fail(g, "missing group")
-    sizes = {}
-    values = {}
-    for name, want in list(_REQUIRED.items()) + list(_OPTIONAL.items()):
-        if name not in f:
-            if name in _OPTIONAL:
-                continue
-            fail(name, "missing")
-        ds = f[name]
-        if not isinstance(ds, h5py.Dataset):
-            fail(name, "a group, not a dataset")
-        kind = ds.dtype.kind
-        if name in _INTEGERS and kind not in "iu":
-            fail(name, f"{ds.dtype}, expected integers")
-        if kind not in "iuf":
-            fail(name, f"{ds.dtype}, expected numbers")
-        shape = ds.shape
-        bad = len(shape) != len(want)
-        for got, w in zip(shape, want):
-            if isinstance(w, str):
-                bad |= sizes.setdefault(w, got) != got
-            else:
-                bad |= got != w
-        if bad:
-            expected = "(" + ", ".join(str(sizes.get(w, w)) if isinstance(w, str) else str(w) for w in want) + ")"
-            fail(name, f"shape {shape}, expected {expected if want else 'a scalar'}")
-        values[name] = ds[()]
-    for name in _FINITE:
-        if name in values:
-            v = np.asarray(values[name], dtype=float)
-            if not np.isfinite(v).all():
-                k = int(np.flatnonzero(~np.isfinite(v.reshape(-1)))[0])
-                fail(name, f"non-finite value at element {k}")
-    n = sizes["N"]
-    if n < 1:
-        fail("particles/position", "0 rods (a packing has at least one)")
-    for name in ("particles/quaternion", "particles/axis"):
-        if name in values:
-            norm = np.linalg.norm(values[name], axis=1)
-            off = np.flatnonzero(~(np.abs(norm - 1) <= _UNIT_TOL))
-            if off.size:
-                fail(name, f"row {int(off[0])} has norm {norm[off[0]]:.6g}, not 1")
-    for name, test, say in (("particles/diameter", lambda v: v > 0, "not > 0"),
-                            ("particles/length", lambda v: v >= 0, "not >= 0")):
-        off = np.flatnonzero(~test(values[name]))
-        if off.size:
-            fail(name, f"row {int(off[0])} is {values[name][off[0]]:g}, {say}")
-    if not values["box/edge"] > 0:
-        fail("box/edge", f"{values['box/edge']}, not > 0")
-    for key in ("i", "j"):
-        idx = values["contacts/" + key]
-        if idx.size and (idx.min() < 0 or idx.max() >= n):
-            fail("contacts/" + key, f"an index outside [0, {n})")
-    for key in ("end_i", "end_j"):
-        e = values["contacts/" + key]
-        if e.size and not np.isin(e, (-1, 0, 1)).all():
-            fail("contacts/" + key, "a value outside {-1, 0, 1}")
-    status = f["run"].attrs.get("status")
-    if not isinstance(plain(status), str):
-        fail("run", "no status attribute (a string)" if status is None else "status attribute not a string")
-    if "config/resolved" in f:
-        ds = f["config/resolved"]
-        if not isinstance(ds, h5py.Dataset) or h5py.check_string_dtype(ds.dtype) is None or ds.shape != ():
-            fail("config/resolved", "not a scalar string")
-        try:
-            if not isinstance(json.loads(ds.asstr()[()]), dict):
-                fail("config/resolved", "not a JSON object")
-        except (json.JSONDecodeError, UnicodeDecodeError) as e:
-            fail("config/resolved", f"not valid JSON ({e})")
-    if "response" in f:
-        for kind, g in f["response"].items():
-            if not isinstance(g, h5py.Group):
-                continue
-            where = f"response/{kind}"
-            if "strain" not in g or not isinstance(g["strain"], h5py.Dataset) or len(g["strain"].shape) != 1:
-                fail(where + "/strain", "missing or not a series (S)")
-            steps = g["strain"].shape[0]
-            for key in _SERIES:
-                if key not in g:
-                    continue
-                ds = g[key]
-                want = (steps, 3, 3) if key in ("P", "P_side") else (steps,)
-                if not isinstance(ds, h5py.Dataset) or ds.dtype.kind not in "iuf" or ds.shape != want:
-                    got = ds.shape if isinstance(ds, h5py.Dataset) else "a group"
-                    fail(f"{where}/{key}", f"shape {got}, expected {want} (S = {steps} steps of strain)")
-            strain = g["strain"][()]
-            if strain.dtype.kind not in "iuf" or not np.isfinite(strain).all():
-                fail(where + "/strain", "non-finite value" if strain.dtype.kind in "iuf" else "not numbers")
 
 
 def read_packing(path: str, f: h5py.File) -> Packing:

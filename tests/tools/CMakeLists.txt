@@ -152,3 +152,9 @@ target_link_libraries(sc_fuzz PRIVATE sc_jam_front sc_analyze_lib)
 add_test(NAME sc_fuzz
   COMMAND bash ${tools_src}/fuzz.sh $<TARGET_FILE:sc_jam> $<TARGET_FILE:sc_fuzz> ${work}/fuzz 24 1)
 set_tests_properties(sc_fuzz PROPERTIES LABELS tools TIMEOUT 120)
+
+# the same for Python's scpack.load (fuzz_python.py: bytes and, through h5py, structure), 4 s;
+# needs the venv (exit 77, skipped, without it)
+add_test(NAME python_fuzz
+  COMMAND bash ${tools_src}/fuzz_python.sh $<TARGET_FILE:sc_jam> ${work}/python_fuzz 4 1)
+set_tests_properties(python_fuzz PROPERTIES LABELS python TIMEOUT 120 SKIP_RETURN_CODE 77 ENVIRONMENT "OMP_NUM_THREADS=1")
