@@ -1,10 +1,9 @@
 // Soak (issue 17): COUNT packings back to back in one process, each from a fresh random start
-// (seed = packing index), with the Minimizer and the backend (which owns the stream, the
-// scratch buffers and the CUDA graphs) built and destroyed every time; every
-// `respond_every`-th packing also runs the bulk and shear protocols on a second Minimizer, as
-// sc_jam --protocol does. After each packing, with everything of it destroyed, the memory the
-// process holds: resident set (/proc/self/statm), peak resident set (getrusage), heap bytes in
-// use (glibc's mallinfo2) and, on CUDA, device memory in use (cudaMemGetInfo: total - free).
+// (seed = packing index), the Minimizer and the backend (its stream, scratch and CUDA graphs)
+// built and destroyed every time; every `respond_every`-th one also runs bulk and shear on a
+// second Minimizer, as sc_jam --protocol does. After each packing, all of it destroyed: resident
+// set (/proc/self/statm), peak resident set (getrusage), heap bytes in use (glibc's mallinfo2)
+// and, on CUDA, device memory in use (cudaMemGetInfo: total - free).
 //
 //   bench_soak COUNT N alpha phi OUT.jsonl [key=value ...]
 //     threads=0           OpenMP threads (0: OpenMP's default)
@@ -18,14 +17,11 @@
 // Exit 0 pass, 1 fail (a limit exceeded, or a jam that did not converge), 2 usage. A protocol
 // step that did not converge is counted, not failed: the paper's blend can floor above the
 // response tolerance on some packings (README, "Moduli").
-//
-// Why these limits: the heap in use is exact (the same scene allocates the same sizes every
-// time) where glibc's per-thread cache is off (GLIBC_TUNABLES=glibc.malloc.tcache_count=0; the
-// cache holds freed chunks, which mallinfo2 counts as in use, up to ~2 KiB more here): then any
-// byte it gains is a leak (the ctest soak allows 0); the resident set moves by
-// whole pages as the allocator's arenas settle; cudaMemGetInfo counts the whole device in the
-// driver's 2 MiB pages: one page of slack, where one packing's device state is
-// device_held_bytes - device_used_bytes (a line's two columns) and COUNT - warmup of them leak.
+// Why these limits: with glibc's per-thread cache off (GLIBC_TUNABLES=glibc.malloc.tcache_count=0;
+// it holds freed chunks, which mallinfo2 counts as in use) the heap in use is exact, so any byte
+// it gains is a leak (the ctest soak allows 0); the resident set moves by whole pages; device
+// memory is counted in the driver's 2 MiB pages: one page of slack (one packing's device state
+// is a line's device_held_bytes - device_used_bytes).
 #include <sys/resource.h>
 #include <unistd.h>
 
