@@ -26,25 +26,14 @@
 
 #include "scpack/scpack.hpp"
 
-#if defined(SCPACK_BENCH_THRUST)
-#include "scpack/backends/thrust.hpp"
-using Backend = scpack::backends::Thrust;
-#else
-#include "scpack/backends/openmp.hpp"
-using Backend = scpack::backends::OpenMP;
-#endif
+#include "bench_backend.hpp"
 
-#if defined(__CUDACC__)
-#include <cuda_runtime.h>
+// GB in use on the device (0 on the CPU builds, where the column only reads 0)
 static double device_used_gb()
 {
-    std::size_t free_b = 0, total_b = 0;
-    cudaMemGetInfo(&free_b, &total_b);
-    return double(total_b - free_b) / 1e9;
+    long long const b = bench::device_used_bytes();
+    return b < 0 ? 0.0 : double(b) / 1e9;
 }
-#else
-static double device_used_gb() { return 0; }
-#endif
 
 using namespace scpack;
 

@@ -38,25 +38,9 @@
 #include "scpack/protocol/quasistatic_response.hpp"
 #include "scpack/scpack.hpp"
 
-#if defined(SCPACK_BENCH_THRUST)
-#include "scpack/backends/thrust.hpp"
-using Backend = scpack::backends::Thrust;
-#else
-#include "scpack/backends/openmp.hpp"
-using Backend = scpack::backends::OpenMP;
-#endif
+#include "bench_backend.hpp"
 
-#if defined(__CUDACC__)
-#include <cuda_runtime.h>
-static long long device_used_bytes()
-{
-    std::size_t free_b = 0, total_b = 0;
-    cudaMemGetInfo(&free_b, &total_b);
-    return static_cast<long long>(total_b - free_b);
-}
-#else
-static long long device_used_bytes() { return -1; } // no device: the column is null
-#endif
+using bench::device_used_bytes;
 
 using namespace scpack;
 
