@@ -10,6 +10,7 @@
 #include <cmath>
 #include <vector>
 
+#include "harness/random_geometry.hpp"
 #include "harness/scenes.hpp"
 #include "harness/test_backend.hpp"
 #include "scpack/scpack.hpp"
@@ -17,38 +18,12 @@
 using namespace scpack;
 using geometry::NearParallelRule;
 
+using test_harness::random_unit;
+using test_harness::rodrigues;
+using test_harness::brute_image;
+
 namespace
 {
-Vec3<double> random_unit(init::SplitMix64& g)
-{
-    double const z = 2 * g.uniform() - 1, ph = 2 * geometry::pi * g.uniform(), s = std::sqrt(1 - z * z);
-    return {s * std::cos(ph), s * std::sin(ph), z};
-}
-
-Vec3<double> rodrigues(Vec3<double> v, Vec3<double> e, double a)
-{
-    return std::cos(a) * v + std::sin(a) * cross(e, v) + (dot(e, v) * (1 - std::cos(a))) * e;
-}
-
-// Nearest image over (-2..2)^3 lattice shifts of H = L [[1, g, 0], [0, 1, 0], [0, 0, 1]].
-Vec3<double> brute_image(double L, double g, Vec3<double> dr)
-{
-    Vec3<double> best = dr;
-    double bn = 1e300;
-    for (int a = -2; a <= 2; ++a)
-        for (int b = -2; b <= 2; ++b)
-            for (int c = -2; c <= 2; ++c)
-            {
-                Vec3<double> const r = dr - Vec3<double>{L * (a + g * b), L * b, L * c};
-                if (norm2(r) < bn)
-                {
-                    bn = norm2(r);
-                    best = r;
-                }
-            }
-    return best;
-}
-
 using test_harness::Rods;
 using test_harness::to_packing;
 

@@ -6,17 +6,16 @@
 #include "scpack/geometry/segment_distance.hpp"
 #include "scpack/init/random_packing.hpp"
 
+#include "harness/random_geometry.hpp"
+
 using scpack::Vec3;
 using namespace scpack::geometry;
 
+using test_harness::random_unit;
+using test_harness::rodrigues;
+
 namespace
 {
-Vec3<double> random_unit(scpack::init::SplitMix64& g)
-{
-    double const z = 2 * g.uniform() - 1, ph = 2 * pi * g.uniform(), s = std::sqrt(1 - z * z);
-    return {s * std::cos(ph), s * std::sin(ph), z};
-}
-
 // Minimum distance by sampling s on a fine grid and minimising exactly over t for each s.
 double brute_force_distance(Vec3<double> r0, Vec3<double> ui, double hi, Vec3<double> uj, double hj)
 {
@@ -62,12 +61,6 @@ TEST_CASE("exact closest points match brute force on random pairs", "[geometry]"
 namespace
 {
 template <class Real> Vec3<Real> to(Vec3<double> v) { return {Real(v.x), Real(v.y), Real(v.z)}; }
-
-// Rotation of v about the unit axis e by angle a (Rodrigues).
-Vec3<double> rodrigues(Vec3<double> v, Vec3<double> e, double a)
-{
-    return std::cos(a) * v + std::sin(a) * cross(e, v) + (dot(e, v) * (1 - std::cos(a))) * e;
-}
 
 // Random pairs in precision Real against the double brute force of the same (rounded) input.
 template <class Real> void random_pairs_in(double tol, std::uint64_t seed)

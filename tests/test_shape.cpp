@@ -4,12 +4,15 @@
 
 #include <cmath>
 
+#include "harness/random_geometry.hpp"
 #include "scpack/geometry/segment_distance.hpp"
 #include "scpack/geometry/spherocylinder.hpp"
 #include "scpack/init/random_packing.hpp"
 
 using scpack::Vec3;
 using namespace scpack::geometry;
+
+using test_harness::random_unit;
 
 namespace
 {
@@ -73,11 +76,6 @@ Moments quadrature(double d, double l, int n)
     return m;
 }
 
-Vec3<double> random_unit(scpack::init::SplitMix64& g)
-{
-    double const z = 2 * g.uniform() - 1, ph = 2 * pi * g.uniform(), s = std::sqrt(1 - z * z);
-    return {s * std::cos(ph), s * std::sin(ph), z};
-}
 } // namespace
 
 TEST_CASE("SC volume and inertia match quadrature over the solid", "[shape]")

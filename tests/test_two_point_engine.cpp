@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "harness/random_geometry.hpp"
 #include "harness/scenes.hpp"
 #include "harness/test_backend.hpp"
 #include "harness/two_point_reference.hpp"
@@ -17,20 +18,12 @@
 using namespace scpack;
 using geometry::NearParallelRule;
 
+using test_harness::random_unit;
+using test_harness::rodrigues;
+
 namespace
 {
 constexpr double kAngle = 0.25; // two_point_angle of these tests: most pairs of the scenes below it
-
-Vec3<double> random_unit(init::SplitMix64& g)
-{
-    double const z = 2 * g.uniform() - 1, ph = 2 * geometry::pi * g.uniform(), s = std::sqrt(1 - z * z);
-    return {s * std::cos(ph), s * std::sin(ph), z};
-}
-
-Vec3<double> rodrigues(Vec3<double> v, Vec3<double> e, double a)
-{
-    return std::cos(a) * v + std::sin(a) * cross(e, v) + (dot(e, v) * (1 - std::cos(a))) * e;
-}
 
 // An axis within about `tilt` of +-z.
 Vec3<double> near_z(init::SplitMix64& g, double tilt)

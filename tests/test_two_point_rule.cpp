@@ -11,6 +11,7 @@
 #include <cmath>
 #include <vector>
 
+#include "harness/random_geometry.hpp"
 #include "harness/two_point_reference.hpp"
 #include "scpack/box/periodic_box.hpp"
 #include "scpack/contact/two_point_rule.hpp"
@@ -20,19 +21,11 @@ using scpack::Vec3;
 using namespace scpack::geometry;
 using scpack::contact::two_point_interaction;
 
+using test_harness::random_unit;
+using test_harness::rodrigues;
+
 namespace
 {
-Vec3<double> random_unit(scpack::init::SplitMix64& g)
-{
-    double const z = 2 * g.uniform() - 1, ph = 2 * pi * g.uniform(), s = std::sqrt(1 - z * z);
-    return {s * std::cos(ph), s * std::sin(ph), z};
-}
-
-Vec3<double> rodrigues(Vec3<double> v, Vec3<double> e, double a)
-{
-    return std::cos(a) * v + std::sin(a) * cross(e, v) + (dot(e, v) * (1 - std::cos(a))) * e;
-}
-
 using test_harness::Pair;
 using test_harness::kink_distance;
 using test_harness::reference_energy;
