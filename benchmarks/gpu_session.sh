@@ -17,9 +17,11 @@ T0=$(date +%s)
 left() { echo $(( ${DEADLINE:-0} > 0 ? DEADLINE - ($(date +%s) - T0) - 30 : 0 )); }
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$OUT/gpu.txt"
 # incremental: on a warm machine (build-gpu kept from the call before) this takes seconds
+# SCPACK_TESTS_ONE_TU off: 16 cores compile the CUDA suite's ten sources side by side (about a
+# minute) sooner than nvcc compiles them as one
 if [ "${REBUILD:-1}" = 1 ] || [ ! -d build-gpu ]; then
   cmake -S . -B build-gpu -DCMAKE_BUILD_TYPE=Release -DSCPACK_ENABLE_TESTS=ON -DSCPACK_ENABLE_BENCHMARKS=ON \
-    -DSCPACK_ENABLE_THRUST_OMP=ON -DSCPACK_ENABLE_CUDA=ON -DSCPACK_ENABLE_PYTHON=OFF > "$OUT/configure.log" 2>&1 || { tail -30 "$OUT/configure.log"; exit 1; }
+    -DSCPACK_ENABLE_THRUST_OMP=ON -DSCPACK_ENABLE_CUDA=ON -DSCPACK_ENABLE_PYTHON=OFF -DSCPACK_TESTS_ONE_TU=OFF > "$OUT/configure.log" 2>&1 || { tail -30 "$OUT/configure.log"; exit 1; }
   cmake --build build-gpu -j16 ${TARGETS:+--target $TARGETS} > "$OUT/build.log" 2>&1 || { grep -E "error" "$OUT/build.log" | head -30; exit 1; }
 fi
 # the end of a bg-build: its last lines, or a stop if it is still running (called by bundle and at the end)

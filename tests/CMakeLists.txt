@@ -5,9 +5,26 @@ if(Catch2_FOUND)
   set(SCPACK_CATCH_MAIN_SRC "")
 else()
   find_package(Catch2 2 REQUIRED)
-  set(SCPACK_CATCH_MAIN Catch2::Catch2)
-  set(SCPACK_CATCH_MAIN_SRC ${CMAKE_CURRENT_SOURCE_DIR}/catch_main.cpp)
+  # v2's main() is the single header compiled whole (about 25 s here): once, into a library that
+  # every test executable links, not once per executable
+  add_library(scpack_catch_main STATIC catch_main.cpp)
+  target_link_libraries(scpack_catch_main PUBLIC Catch2::Catch2)
+  set(SCPACK_CATCH_MAIN scpack_catch_main)
+  set(SCPACK_CATCH_MAIN_SRC "")
 endif()
+
+# One translation unit per test executable: every test source of the CUDA suite instantiates the
+# whole engine on the Thrust backend again (33-60 s of nvcc each here, 440 s for the ten; 81 s as
+# one), and the host suites likewise. A fresh build (CI, a new machine) is minutes shorter; an
+# edit to one test file then recompiles its whole executable: turn it off to iterate on a test.
+# The sources keep their helpers in tests/harness/ or under distinct names so that they can share
+# one translation unit.
+option(SCPACK_TESTS_ONE_TU "Compile each test executable's sources as one translation unit" ON)
+function(scpack_test_one_tu target)
+  if(SCPACK_TESTS_ONE_TU)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
+endfunction()
 
 # Tests of the backend-free core (geometry, box, evaluators): one executable.
 set(SCPACK_CORE_TESTS
@@ -53,6 +70,7 @@ add_test(NAME core COMMAND scpack_tests_core)
 add_executable(scpack_tests_omp ${backend_srcs} ${host_only_srcs} ${SCPACK_CATCH_MAIN_SRC})
 target_link_libraries(scpack_tests_omp PRIVATE scpack::scpack scpack_eigen ${SCPACK_CATCH_MAIN})
 target_include_directories(scpack_tests_omp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+scpack_test_one_tu(scpack_tests_omp)
 # The OpenMP backend at 1 and 2 threads (results must not depend on it). The two slowest cases
 # (single precision near jamming, 52 s at 1 thread here; the near-parallel stall, 24 s: two
 # thirds of the executable's time) run at 2 threads and on Thrust-OMP only, to keep CI short.
@@ -80,19 +98,28 @@ if(TARGET scpack_thrust_omp)
   add_executable(scpack_tests_thrust_omp ${backend_srcs} ${thrust_only_srcs} ${host_only_srcs} ${SCPACK_CATCH_MAIN_SRC})
   target_link_libraries(scpack_tests_thrust_omp PRIVATE scpack_thrust_omp scpack_eigen ${SCPACK_CATCH_MAIN})
   target_include_directories(scpack_tests_thrust_omp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  scpack_test_one_tu(scpack_tests_thrust_omp)
   target_compile_definitions(scpack_tests_thrust_omp PRIVATE SCPACK_TEST_BACKEND_THRUST)
   add_test(NAME thrust_omp COMMAND scpack_tests_thrust_omp)
   set_tests_properties(thrust_omp PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;GOMP_SPINCOUNT=1000")
 endif()
 
 if(TARGET scpack_thrust_cuda)
-  # the same test sources, compiled by nvcc
+  # the same test sources, compiled by nvcc: one generated .cu per source, or one for them all
+  # (SCPACK_TESTS_ONE_TU; written here, since CMake's own unity build does not cover CUDA in
+  # every version we build with)
+  set(all_cu "")
   foreach(src IN LISTS backend_srcs thrust_only_srcs)
     get_filename_component(stem ${src} NAME_WE)
     set(cu ${CMAKE_CURRENT_BINARY_DIR}/cuda/${stem}.cu)
     file(CONFIGURE OUTPUT ${cu} CONTENT "#include \"${CMAKE_CURRENT_SOURCE_DIR}/${src}\"\n")
+    string(APPEND all_cu "#include \"${CMAKE_CURRENT_SOURCE_DIR}/${src}\"\n")
     list(APPEND cuda_srcs ${cu})
   endforeach()
+  if(SCPACK_TESTS_ONE_TU)
+    set(cuda_srcs ${CMAKE_CURRENT_BINARY_DIR}/cuda/all_tests.cu)
+    file(CONFIGURE OUTPUT ${cuda_srcs} CONTENT "${all_cu}")
+  endif()
   add_executable(scpack_tests_cuda ${cuda_srcs} ${SCPACK_CATCH_MAIN_SRC})
   target_link_libraries(scpack_tests_cuda PRIVATE scpack_thrust_cuda ${SCPACK_CATCH_MAIN})
   target_include_directories(scpack_tests_cuda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
