@@ -41,9 +41,10 @@ if [ ${#engine[@]} -gt 0 ]; then
     "~single precision*" "~near-parallel contacts*" "~a random start far above jamming*" 2>&1 |
     tee "$dir/omp.log" | tail -3 || status=1
 fi
-# the tools; not the timing-bound signal test, the install test or the other backends' tests
+# the tools; not the timing-bound signal test, the install test, the other backends' tests or
+# the figures' test (matplotlib on sc_analyze_planted's output, which runs here)
 ctest --test-dir "$dir" -L tools --output-on-failure -O "$dir/ctest-tools.log" \
-  -E '^(sc_jam_signal_resume|sc_jam_consumer|sc_jam_thrust_threads|sc_jam_cuda_no_gpu|sc_fuzz)$' || status=1
+  -E '^(sc_jam_signal_resume|sc_jam_consumer|sc_jam_thrust_threads|sc_jam_cuda_no_gpu|sc_fuzz|sc_analyze_planted_plot)$' || status=1
 # the fuzz loop: its HDF5 crashes in the readers' probe children (h5_probe.hpp) are meant and
 # ASan reports them there, so no report files for it; a sanitizer error in the reader itself
 # makes the fuzz child exit 86, a failed case

@@ -9,6 +9,9 @@ else()
   # every test executable links, not once per executable
   add_library(scpack_catch_main STATIC catch_main.cpp)
   target_link_libraries(scpack_catch_main PUBLIC Catch2::Catch2)
+  # Catch2's runner is not what the tests test: unoptimised and, in the sanitizer build, not
+  # instrumented (11 s to compile instead of 25 s at -O2 and 48 s at -O1 under ASan here)
+  target_compile_options(scpack_catch_main PRIVATE -O0 -fno-sanitize=all)
   set(SCPACK_CATCH_MAIN scpack_catch_main)
   set(SCPACK_CATCH_MAIN_SRC "")
 endif()
