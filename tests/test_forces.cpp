@@ -10,6 +10,7 @@
 #include <cmath>
 #include <vector>
 
+#include "harness/gradient_check.hpp"
 #include "harness/random_geometry.hpp"
 #include "harness/scenes.hpp"
 #include "harness/test_backend.hpp"
@@ -19,7 +20,6 @@ using namespace scpack;
 using geometry::NearParallelRule;
 
 using test_harness::random_unit;
-using test_harness::rodrigues;
 using test_harness::brute_image;
 
 namespace
@@ -96,33 +96,6 @@ minimize::MinimizeParams<double> exact_params()
     prm.contact.near_parallel.rule = NearParallelRule::exact;
     return prm;
 }
-
-// F_i and tau_i against central differences of the independent energy.
-void check_gradients(Rods const& s, std::vector<Vec3<double>> const& F, std::vector<Vec3<double>> const& T)
-{
-    double const h = 1e-6;
-    double fmax = 0;
-    for (auto const& f : F)
-        fmax = std::max(fmax, norm(f));
-    double const tol = 1e-6 * (1 + fmax);
-    Vec3<double> const E3[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    for (std::size_t i = 0; i < s.pos.size(); ++i)
-        for (int k = 0; k < 3; ++k)
-        {
-            Rods a = s, b = s;
-            a.pos[i] += h * E3[k];
-            b.pos[i] -= h * E3[k];
-            double const dEdx = (energy(a) - energy(b)) / (2 * h);
-            INFO("rod " << i << " direction " << k);
-            CHECK(F[i][k] == Approx(-dEdx).margin(tol));
-            a = s;
-            b = s;
-            a.axis[i] = rodrigues(s.axis[i], E3[k], h);
-            b.axis[i] = rodrigues(s.axis[i], E3[k], -h);
-            double const dEde = (energy(a) - energy(b)) / (2 * h);
-            CHECK(T[i][k] == Approx(-dEde).margin(tol));
-        }
-}
 } // namespace
 
 TEST_CASE("pair force and torques are -grad E (pair_geometry, finite differences)", "[forces]")
@@ -163,7 +136,7 @@ TEST_CASE("pair force and torques are -grad E (pair_geometry, finite differences
         REQUIRE(gij.s_j == gji.s_i);
         std::vector<Vec3<double>> const F = {fij, fji};
         std::vector<Vec3<double>> const T = {cij.torque, cji.torque};
-        check_gradients(s, F, T);
+        test_harness::check_gradients(s, F, T, [](Rods const& r) { return energy(r); });
         // a sphere feels no torque, and no rod a torque about its own axis
         for (int k = 0; k < 2; ++k)
         {
@@ -220,7 +193,7 @@ TEST_CASE("per-rod force and torque sums are -grad E on small periodic clusters"
             double const e = energy(s);
             REQUIRE(e > 0);
             CHECK(m.fire_state().energy == Approx(e).epsilon(1e-12));
-            check_gradients(s, F, T);
+            test_harness::check_gradients(s, F, T, [](Rods const& r) { return energy(r); });
             // isolated cluster: zero net force, and zero net torque about a common origin
             // (unwrapped centres: every interacting image pair is the cluster's own separation)
             Vec3<double> net_f{0, 0, 0}, net_t{0, 0, 0};

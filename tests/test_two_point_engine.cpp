@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "harness/gradient_check.hpp"
 #include "harness/random_geometry.hpp"
 #include "harness/scenes.hpp"
 #include "harness/test_backend.hpp"
@@ -19,7 +20,6 @@ using namespace scpack;
 using geometry::NearParallelRule;
 
 using test_harness::random_unit;
-using test_harness::rodrigues;
 
 namespace
 {
@@ -97,30 +97,6 @@ Rods aligned_cluster(init::SplitMix64& g, int n, Vec3<double> centre, double L, 
     }
 }
 
-void check_gradients(Rods const& s, double k, std::vector<Vec3<double>> const& F, std::vector<Vec3<double>> const& T)
-{
-    double const h = 1e-6;
-    double fmax = 0;
-    for (auto const& f : F)
-        fmax = std::max(fmax, norm(f));
-    double const tol = 1e-6 * (1 + fmax);
-    Vec3<double> const E3[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    for (std::size_t i = 0; i < s.pos.size(); ++i)
-        for (int c = 0; c < 3; ++c)
-        {
-            INFO("rod " << i << " direction " << c);
-            Rods a = s, b = s;
-            a.pos[i] += h * E3[c];
-            b.pos[i] -= h * E3[c];
-            CHECK(F[i][c] == Approx(-(energy(a, k) - energy(b, k)) / (2 * h)).margin(tol));
-            a = s;
-            b = s;
-            a.axis[i] = rodrigues(s.axis[i], E3[c], h);
-            b.axis[i] = rodrigues(s.axis[i], E3[c], -h);
-            CHECK(T[i][c] == Approx(-(energy(a, k) - energy(b, k)) / (2 * h)).margin(tol));
-        }
-}
-
 // A random start with the axes turned towards z: many contacts below the angle.
 Packing<double> aligned_scene(int n, double alpha, double phi, std::uint64_t seed, double tilt)
 {
@@ -155,7 +131,7 @@ TEST_CASE("two_point: per-rod forces and torques are -grad E on periodic cluster
             double const e = energy(s, k);
             REQUIRE(e > 0);
             CHECK(m.fire_state().energy == Approx(e).epsilon(1e-12));
-            check_gradients(s, k, F, T);
+            test_harness::check_gradients(s, F, T, [k](Rods const& r) { return energy(r, k); });
             // an isolated cluster: no net force, no net torque about a common origin
             Vec3<double> net_f{0, 0, 0}, net_t{0, 0, 0};
             for (int i = 0; i < n; ++i)
