@@ -13,7 +13,8 @@
 //   rigid-body step (quaternions)           kernels/rigid_body.hpp, kernels/integrate.hpp
 //   FIRE step and stopping rules            minimize/fire.hpp, minimize/minimizer.hpp
 //   the minimiser's knobs and their checks  minimize/minimizer_params.hpp
-//   pressure tensor, z, f, dz               observables/contact_stats.hpp
+//   pressure tensor, <delta^2>, E           observables/contact_stats.hpp
+//   z, z_e, f, z_c, dz, rattlers (counting) observables/coordination.hpp
 //   the exact geometry's view of a packing  observables/exact_geometry.hpp
 
 #include "scpack/box/periodic_box.hpp"

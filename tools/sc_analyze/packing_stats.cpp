@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "scpack/geometry/spherocylinder.hpp"
+#include "scpack/observables/coordination.hpp"
 
 namespace scanalyze
 {
@@ -22,39 +23,24 @@ double median_aspect_ratio(PackingFile const& p)
     return r.size() % 2 ? r[h] : 0.5 * (r[h - 1] + r[h]);
 }
 
+// z, z_e, f, ... recounted from the file's contact list (not read from its observables/), by the
+// library's counting rules
 void count_contacts(PackingFile const& p, PackingStats& s)
 {
-    std::vector<int> degree(p.n, 0), plus_end(p.n, 0), minus_end(p.n, 0);
-    long long end_incidences = 0;
+    scpack::observables::CoordinationCounter counter(p.n);
     for (std::size_t k = 0; k < p.ci.size(); ++k)
-    {
-        int const ends[2] = {p.end_i[k], p.end_j[k]}, rods[2] = {p.ci[k], p.cj[k]};
-        for (int a = 0; a < 2; ++a)
-        {
-            degree[rods[a]] += 1;
-            if (ends[a] == 0)
-                continue;
-            ++end_incidences;
-            (ends[a] > 0 ? plus_end : minus_end)[rods[a]] += 1;
-        }
-    }
-    s.n = (long long)p.n;
-    s.n_c = (long long)p.ci.size();
-    for (std::size_t i = 0; i < p.n; ++i)
-    {
-        s.n_r += degree[i] == 0;
-        s.n_ec += plus_end[i] > 0 && minus_end[i] > 0;
-    }
-    double const active = double(s.n - s.n_r);
-    if (active > 0) // with no non-rattler z, z_e, z_s, f stay 0 (the convention)
-    {
-        s.z = 2.0 * double(s.n_c) / active;
-        s.z_e = double(end_incidences) / active;
-        s.z_s = s.z - s.z_e;
-        s.f = double(s.n_ec) / active;
-    }
-    s.z_c = 8.0 + 2.0 * s.f;
-    s.dz = s.z - s.z_c;
+        counter.add(std::size_t(p.ci[k]), p.end_i[k], std::size_t(p.cj[k]), p.end_j[k]);
+    scpack::observables::Coordination const c = counter.result();
+    s.n = c.n;
+    s.n_c = c.contacts;
+    s.n_r = c.rattlers;
+    s.n_ec = c.both_end_rods;
+    s.z = c.z;
+    s.z_e = c.z_e;
+    s.z_s = c.z_s;
+    s.f = c.f;
+    s.z_c = c.z_c;
+    s.dz = c.dz;
 }
 
 // P_ab = (1/V) sum f^a R^b, and its side-contact part (end_i == end_j == 0).

@@ -2,9 +2,7 @@
 // Observables of one packing from its contact list (docs/conventions.md, "Observables of one packing"). Host code, run once per
 // packing. Contacts are the i < j records of contact::ContactRecord.
 //
-//   N_r  rattlers: rods without contacts (the paper's rule)
-//   z    = 2 N_c / (N - N_r);  z_e end incidences per non-rattler;  z_s = z - z_e
-//   N_ec rods with contacts at both ends;  f = N_ec / (N - N_r);  z_c = 8 + 2 f;  dz = z - z_c
+//   N_r, z, z_e, z_s, N_ec, f, z_c, dz: the counting rules of coordination.hpp
 //   P_ab = (1/V) sum_{k<l} f^a_kl R^b_kl  (centre-of-mass separations of the interacting images)
 //   p = tr P / 3;  p_s, P_s the same over side contacts (at neither participant's end)
 //   sigma = -P_xy (and sigma_s), E/N, <delta^2> = 2E/(k_n N_c), <delta>, phi
@@ -14,6 +12,7 @@
 #include <vector>
 
 #include "scpack/contact/contact_record.hpp"
+#include "scpack/observables/coordination.hpp"
 #include "scpack/packing.hpp"
 
 namespace scpack::observables
@@ -49,23 +48,11 @@ PackingObservables compute_observables(Packing<Real> const& packing,
     o.n = static_cast<long long>(n);
     o.volume = double(packing.box.volume());
     o.phi = packing.volume_fraction();
-    std::vector<int> degree(n, 0), plus_end(n, 0), minus_end(n, 0);
-    long long end_incidences = 0;
+    CoordinationCounter counter(n);
     double sum_d = 0, sum_d2 = 0;
     for (auto const& c : contacts)
     {
-        degree[c.i] += 1;
-        degree[c.j] += 1;
-        if (c.end_i != 0)
-        {
-            ++end_incidences;
-            (c.end_i > 0 ? plus_end : minus_end)[c.i] += 1;
-        }
-        if (c.end_j != 0)
-        {
-            ++end_incidences;
-            (c.end_j > 0 ? plus_end : minus_end)[c.j] += 1;
-        }
+        counter.add(c.i, c.end_i, c.j, c.end_j);
         bool const side = c.end_i == 0 && c.end_j == 0;
         Real const f[3] = {c.force.x, c.force.y, c.force.z};
         Real const R[3] = {c.com_sep.x, c.com_sep.y, c.com_sep.z};
@@ -82,24 +69,16 @@ PackingObservables compute_observables(Packing<Real> const& packing,
         sum_d2 += d * d;
         o.max_overlap = d > o.max_overlap ? d : o.max_overlap;
     }
-    o.contacts = static_cast<long long>(contacts.size());
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        if (degree[i] == 0)
-            ++o.rattlers;
-        if (plus_end[i] > 0 && minus_end[i] > 0)
-            ++o.both_end_rods;
-    }
-    double const active = double(o.n - o.rattlers);
-    if (active > 0)
-    {
-        o.z = 2.0 * double(o.contacts) / active;
-        o.z_e = double(end_incidences) / active;
-        o.z_s = o.z - o.z_e;
-        o.f = double(o.both_end_rods) / active;
-    }
-    o.z_c = 8.0 + 2.0 * o.f;
-    o.dz = o.z - o.z_c;
+    Coordination const k = counter.result();
+    o.contacts = k.contacts;
+    o.rattlers = k.rattlers;
+    o.both_end_rods = k.both_end_rods;
+    o.z = k.z;
+    o.z_e = k.z_e;
+    o.z_s = k.z_s;
+    o.f = k.f;
+    o.z_c = k.z_c;
+    o.dz = k.dz;
     o.p = (o.pressure_tensor[0][0] + o.pressure_tensor[1][1] + o.pressure_tensor[2][2]) / 3.0;
     o.p_s = (o.pressure_tensor_side[0][0] + o.pressure_tensor_side[1][1] + o.pressure_tensor_side[2][2]) / 3.0;
     o.sigma = -o.pressure_tensor[0][1];
