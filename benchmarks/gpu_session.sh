@@ -52,8 +52,8 @@ for s in "$@"; do
         [ "$tool" = racecheck ] && extra=(--racecheck-report all)
         t=$(date +%s)
         OMP_NUM_THREADS=16 timeout "${SAN_TIMEOUT:-270}" "$cs" --tool "$tool" "${extra[@]}" --error-exitcode 86 --print-limit 100 \
-          build-gpu/tests/scpack_tests_cuda "${spec[@]}" > "$OUT/sanitize_$tool.log" 2>&1
-        echo "compute-sanitizer $tool: exit $? after $(( $(date +%s) - t )) s (124: timed out; 86: errors found)"
+          build-gpu/tests/scpack_tests_cuda --durations yes "${spec[@]}" > "$OUT/sanitize_$tool.log" 2>&1
+        rc=$?; echo "compute-sanitizer $tool: exit $rc after $(( $(date +%s) - t )) s (124: timed out; 86: errors found), $(grep -c ' s: ' "$OUT/sanitize_$tool.log") test cases finished"
         grep -E "ERROR SUMMARY|RACECHECK SUMMARY|LEAK SUMMARY|All tests passed|test cases:|assertions:" "$OUT/sanitize_$tool.log" | tail -6
       done;;
     profile) # per-kernel GPU times (Nsight Compute, clocks left alone) of ~20 steps after 1000
