@@ -43,7 +43,8 @@ if [ ${#engine[@]} -gt 0 ]; then
 fi
 # the tools; not the timing-bound signal test, the install test, the other backends' tests or
 # the figures' test (matplotlib on sc_analyze_planted's output, which runs here)
-ctest --test-dir "$dir" -L tools --output-on-failure -O "$dir/ctest-tools.log" \
+# two at a time on two cores: they run sc_jam at one thread (tests/tools/CMakeLists.txt)
+ctest --test-dir "$dir" -L tools --output-on-failure -j"$(nproc)" -O "$dir/ctest-tools.log" \
   -E '^(sc_jam_signal_resume|sc_jam_consumer|sc_jam_thrust_threads|sc_jam_cuda_no_gpu|sc_fuzz|sc_analyze_planted_plot)$' || status=1
 # the fuzz loop: its HDF5 crashes in the readers' probe children (h5_probe.hpp) are meant and
 # ASan reports them there, so no report files for it; a sanitizer error in the reader itself

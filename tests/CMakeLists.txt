@@ -82,7 +82,9 @@ set_tests_properties(omp_1thread PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 add_test(NAME omp_2threads COMMAND scpack_tests_omp)
 # Short spins: libgomp's default spin at every barrier beside another test (ctest -j) costs
 # whole time slices per parallel region (README, "sc_jam", Threads); it is read at start-up.
-set_tests_properties(omp_2threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;GOMP_SPINCOUNT=1000")
+# PROCESSORS 2: `ctest -j` runs it on two cores of its own (two of these side by side on two
+# cores took 8x as long; RESULTS 5c) while the one-thread tests share the cores
+set_tests_properties(omp_2threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;GOMP_SPINCOUNT=1000" PROCESSORS 2)
 
 # The soak (benchmarks/bench_soak.cpp, issue 17) at a tiny scene: 20 packings back to back in
 # one process, one thread; after the warm-up the heap in use must not change by a byte (glibc's
@@ -104,7 +106,7 @@ if(TARGET scpack_thrust_omp)
   scpack_test_one_tu(scpack_tests_thrust_omp)
   target_compile_definitions(scpack_tests_thrust_omp PRIVATE SCPACK_TEST_BACKEND_THRUST)
   add_test(NAME thrust_omp COMMAND scpack_tests_thrust_omp)
-  set_tests_properties(thrust_omp PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;GOMP_SPINCOUNT=1000")
+  set_tests_properties(thrust_omp PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;GOMP_SPINCOUNT=1000" PROCESSORS 2)
 endif()
 
 if(TARGET scpack_thrust_cuda)

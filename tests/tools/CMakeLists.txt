@@ -88,7 +88,7 @@ set_tests_properties(sc_jam_consumer PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 # --threads on thrust-omp: the run's thread count, its summary and its provenance
 if(TARGET sc_jam_thrust_omp)
   add_test(NAME sc_jam_thrust_threads COMMAND bash ${tools_src}/thrust_threads.sh $<TARGET_FILE:sc_jam> ${work}/threads)
-  set_tests_properties(sc_jam_thrust_threads PROPERTIES LABELS tools TIMEOUT 120)
+  set_tests_properties(sc_jam_thrust_threads PROPERTIES LABELS tools TIMEOUT 120 PROCESSORS 2)
 endif()
 
 # --backend cuda where no GPU is visible: exit 1, a plain message, no file. Skipped (77)
