@@ -40,16 +40,19 @@ TEST_CASE("near-parallel contacts: the exact distance stalls, the paper's blend 
     // The measured failure of the paper's stopping rule (docs/conventions.md, "Stopping rules and statuses"), in the smallest scene that shows it here: a jammed
     // alpha = 4 packing. With the exact distance side contacts are pulled to exactly
     // parallel, where the distance has a kink: FIRE keeps resetting and does not converge
-    // within the budget. With the interpolated near-parallel location it converges.
+    // within the budget. With the interpolated near-parallel location it converges. The
+    // budget is about three times the blend's steps (3,500 here); the exact distance has
+    // reset about once every 13 steps by then (782 resets in 10,000 steps, sc_jam on this
+    // scene), and still about as often at 20,000 (1,618), so a longer budget shows no more.
     auto const p = random_scene(512, 4, 0.65, 1);
     minimize::MinimizeParams<double> prm;
-    prm.max_steps = 40000;
+    prm.max_steps = 10000;
     prm.contact.near_parallel.rule = geometry::NearParallelRule::exact;
     minimize::Minimizer<TestBackend> exact(make_test_backend(), p, prm);
     auto const re = exact.minimize();
     INFO("exact: " << re.message << " after " << re.steps << " steps, resets " << re.resets);
     CHECK(re.status != minimize::Status::converged);
-    CHECK(re.resets > 1000);
+    CHECK(re.resets > 300);
 
     prm.contact.near_parallel.rule = geometry::NearParallelRule::linear_theta;
     prm.contact.near_parallel.theta_thres = 0.1;
@@ -57,7 +60,7 @@ TEST_CASE("near-parallel contacts: the exact distance stalls, the paper's blend 
     auto const rb = blend.minimize();
     INFO("blend: " << rb.message << " after " << rb.steps << " steps");
     REQUIRE(rb.status == minimize::Status::converged);
-    REQUIRE(rb.steps < 40000);
+    REQUIRE(rb.steps < 10000);
 }
 
 TEST_CASE("a time step far too large is reported as diverged", "[stability]")
