@@ -276,6 +276,44 @@ TEST_CASE("two_point: force and torque continuous through theta = 0, C1 energy",
     CHECK(norm((p1.torque_a - z.torque_a) - (z.torque_a - m1.torque_a)) < 1e-5);
 }
 
+TEST_CASE("two_point: force continuous where an interval end passes a rod end (the C1 clamp)",
+          "[geometry][two_point]")
+{
+    // rod a along x (h 2), rod b turned by +-0.05 rad about z (h 1), 0.6 to either side, slid
+    // along x through the point where the upper end of b's projection onto a's axis passes a's
+    // end (r0.x = x_k). A hard clamp puts a jump of (1 - w)/4 k delta (n . u_a) in the force
+    // there; the C1 clamp leaves none. The rule's force and torques are also checked against
+    // the reference energy's finite differences across the band, the old kink included.
+    Vec3<double> const X{1, 0, 0}, Z{0, 0, 1};
+    double const ha = 2.0, hb = 1.0;
+    double const eps = scpack::contact::end_clamp_width(ha, 1.0);
+    for (double theta : {0.05, -0.05})
+        for (double side : {0.6, -0.6})
+        {
+            Vec3<double> const ub = rodrigues(X, Z, theta);
+            double const x_k = hb * std::cos(theta) - ha;
+            auto pair_at = [&](double x) { return Pair{{x, side, 0.0}, X, ub, ha, hb, 1.0}; };
+            auto jump = [&](int m) {
+                double j = 0;
+                auto prev = rule(pair_at(x_k - 0.3), 0.1);
+                for (int k = 1; k < m; ++k)
+                {
+                    auto const cur = rule(pair_at(x_k - 0.3 + 0.6 * k / (m - 1)), 0.1);
+                    j = std::max(j, norm(cur.force - prev.force) + norm(cur.torque_a - prev.torque_a));
+                    prev = cur;
+                }
+                return j;
+            };
+            double const coarse = jump(201), fine = jump(2001);
+            INFO("theta " << theta << ", side " << side << ": largest change of force + torque " << coarse
+                          << " at 201 samples, " << fine << " at 2001");
+            REQUIRE(rule(pair_at(x_k), 0.1).energy > 0);
+            CHECK(fine < 0.2 * coarse);
+            for (double off : {-1.5, -1.0, -0.5, 0.0, 0.3, 1.0, 1.5})
+                check_gradient(pair_at(x_k + off * eps), 0.1);
+        }
+}
+
 TEST_CASE("two_point: w = 1 from the angle on gives the exact contact, bit for bit", "[geometry][two_point]")
 {
     scpack::init::SplitMix64 g(7);

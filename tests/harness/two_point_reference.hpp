@@ -34,13 +34,18 @@ inline double point_segment(Vec3<double> x, Vec3<double> c, Vec3<double> u, doub
 // The ends of the interval onto which rod q's backbone projects on rod p's axis, clamped into
 // p's backbone, as distances to q's backbone.
 inline void end_distances(Vec3<double> cp, Vec3<double> up, double hp, Vec3<double> cq, Vec3<double> uq,
-                          double hq, double out[2])
+                          double hq, double d, double out[2])
 {
     double const e1 = dot(cq + hq * uq - cp, up), e2 = dot(cq - hq * uq - cp, up);
     double ends[2] = {std::min(e1, e2), std::max(e1, e2)};
     for (int k = 0; k < 2; ++k)
     {
-        double const s = std::max(-hp, std::min(hp, ends[k]));
+        // clamped into p's backbone over a band of half-width eps = min(hp, d)/4 around its
+        // ends, by a parabola tangent to s = X and to s = +-hp (the definition's C1 clamp)
+        double const eps = 0.25 * std::min(hp, d), a = std::abs(ends[k]);
+        double s = std::max(-hp, std::min(hp, ends[k]));
+        if (eps > 0 && a > hp - eps && a < hp + eps)
+            s = std::copysign(hp - (a - hp - eps) * (a - hp - eps) / (4 * eps), ends[k]);
         out[k] = point_segment(cp + s * up, cq, uq, hq);
     }
 }
@@ -59,8 +64,8 @@ inline double reference_energy(Pair const& p, double angle, double k = 1.0)
     double const u_exact = harmonic(std::sqrt(ex.dist2), p.d, k);
     double da[2], db[2];
     Vec3<double> const zero{0, 0, 0};
-    end_distances(p.r0, p.ua, p.ha, zero, p.ub, p.hb, da);
-    end_distances(zero, p.ub, p.hb, p.r0, p.ua, p.ha, db);
+    end_distances(p.r0, p.ua, p.ha, zero, p.ub, p.hb, p.d, da);
+    end_distances(zero, p.ub, p.hb, p.r0, p.ua, p.ha, p.d, db);
     double ubar = 0;
     for (int e = 0; e < 2; ++e)
         ubar += 0.25 * (harmonic(da[e], p.d, k) + harmonic(db[e], p.d, k));

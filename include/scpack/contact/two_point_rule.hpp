@@ -27,10 +27,14 @@
 // adds (n . u_p) dX. dw = w'(theta) dtheta, dtheta/d(u_a . u_b) = -sign(u_a . u_b) / sin(theta).
 // Torque on a rod: tau = -u x dU/du (a rotation du = dphi x u), as for the other rules.
 //
-// Smoothness: U is continuous everywhere and C1 except where one rod's end passes the
-// projection of the other's end (an end p_e switches from clamped to moving): there the
-// force jumps by (1 - w)/4 k delta_e (n_e . u_p), of order k delta sin(theta), small below
-// the angle and zero above it. Each term is harmonic, so U is C1 through touching.
+// Smoothness: U is C1. Where one rod's end passes the projection of the other's end, a hard
+// clamp of the end p_e (moving -> fixed) would make the force jump by (1 - w)/4 k delta_e
+// (n_e . u_p); FIRE stalled on such jumps at residuals 1e-3 to 9e-3 (two_point at 0.1 rad,
+// benchmarks/RESULTS.md 3b). So the end is clamped smoothly: s = X inside, s = +-h_p beyond,
+// and s = +-(h_p - (h_p + eps - |X|)^2 / (4 eps)) for |X| within eps of h_p
+// (eps = end_clamp_width: a quarter of min(h_p, d)), which is C1 in X; the term then adds
+// (n . u_p) s'(X) dX, with s' going from 1 to 0 across the band. Each term is harmonic, so U
+// is C1 through touching.
 
 #include <cmath>
 
@@ -70,6 +74,34 @@ SCPACK_HD inline TwoPointWeight<Real> two_point_weight(Vec3<Real> ua, Vec3<Real>
     return {x * x * (Real(3) - Real(2) * x), -sign_b * Real(6) * (Real(1) - x) * theta_over_sin / (angle * angle)};
 }
 
+// The half-width of the band over which an interval end is clamped into its rod (the
+// Smoothness note above): small against the rod and the contact, zero for spheres (hp = 0).
+template <class Real> SCPACK_HD inline Real end_clamp_width(Real hp, Real d)
+{
+    return Real(0.25) * geometry::min_of(hp, d);
+}
+
+// X clamped into [-h, h], C1: X itself up to h - eps, +-h from h + eps, a parabola between;
+// ds_dX its derivative (1 inside, 0 beyond). eps = 0: the hard clamp.
+template <class Real> SCPACK_HD inline Real c1_clamp(Real X, Real h, Real eps, Real& ds_dX)
+{
+    Real const a = geometry::abs_of(X);
+    if (a <= h - eps)
+    {
+        ds_dX = Real(1);
+        return X;
+    }
+    if (a >= h + eps)
+    {
+        ds_dX = Real(0);
+        return X < Real(0) ? -h : h;
+    }
+    Real const g = h + eps - a; // in (0, 2 eps)
+    ds_dX = g / (Real(2) * eps);
+    Real const m = h - g * g / (Real(4) * eps);
+    return X < Real(0) ? -m : m;
+}
+
 // One end of the projected interval on rod p's axis and its distance to rod q's backbone:
 // the energy k/2 delta^2 and its gradient with respect to r0 = R_p - R_q, u_p and u_q.
 template <class Real> struct EndTerm
@@ -88,8 +120,8 @@ SCPACK_HD inline EndTerm<Real> end_term(Vec3<Real> r0, Vec3<Real> up, Real hp, V
     EndTerm<Real> e;
     Real const c1 = dot(up, r0), c2 = dot(uq, r0);
     Real const X = -c1 + sigma * hq * (sign_b * b);
-    bool const moving = X > -hp && X < hp;
-    Real const s = moving ? X : (X <= -hp ? -hp : hp);
+    Real ds_dX = Real(0);
+    Real const s = c1_clamp(X, hp, end_clamp_width(hp, d), ds_dX);
     Real const t = geometry::clamp_to(c2 + b * s, hq);
     Vec3<Real> const r = r0 + s * up - t * uq;
     Real const dist = norm(r);
@@ -105,9 +137,9 @@ SCPACK_HD inline EndTerm<Real> end_term(Vec3<Real> r0, Vec3<Real> up, Real hp, V
     e.g_r = -e.force * n;
     e.g_up = (-e.force * s) * n;
     e.g_uq = (e.force * t) * n;
-    if (moving)
+    if (ds_dX > Real(0))
     {
-        Real const fm = e.force * dot(n, up);
+        Real const fm = e.force * dot(n, up) * ds_dX;
         Real const lever = sigma * hq * sign_b; // dX/du_p = -r0 + lever u_q, dX/du_q = lever u_p
         e.g_r += fm * up;
         e.g_up += fm * r0 - (fm * lever) * uq;
