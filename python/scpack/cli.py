@@ -15,6 +15,7 @@ import sys
 
 from . import __version__
 from .analysis import Analysis
+from .atomic import same_file, unfit_target
 from .errors import MissingDependency, ScpackError
 from .files import load
 from .packing import Packing
@@ -116,8 +117,15 @@ def _packing(path) -> Packing:
     return obj
 
 
-def _check_output(path: str, flag: str):
-    """Refuse an output that cannot be written before any work (a bad command line: exit 2)."""
+def _check_output(path: str, flag: str, source: str):
+    """Refuse an output that cannot be written before any work (a bad command line: exit 2):
+    among them the input file `source` under any name, and anything but a new name or a
+    regular file."""
+    why = unfit_target(path)
+    if why:
+        raise ScpackError(f"{flag} {path}: {why}")
+    if same_file(path, source):
+        raise ScpackError(f"{flag} {path}: is the input {source}: it is never overwritten")
     folder = os.path.dirname(os.path.abspath(path))
     if os.path.isdir(path):
         raise ScpackError(f"{flag} {path}: a folder, not a file name")
@@ -130,8 +138,8 @@ def _check_output(path: str, flag: str):
 def cmd_export(args):
     from .gsd_export import write_gsd
 
+    _check_output(args.gsd, "--gsd", args.file)
     p = _packing(args.file)
-    _check_output(args.gsd, "--gsd")
     write_gsd(p, args.gsd, exact=args.exact)
     if not args.quiet:
         print(f"wrote {args.gsd}: {p.n} rods, one frame")
@@ -140,8 +148,8 @@ def cmd_export(args):
 def cmd_render(args):
     from .render_png import render_png
 
+    _check_output(args.png, "--png", args.file)
     p = _packing(args.file)
-    _check_output(args.png, "--png")
     try:
         w, h = (int(v) for v in args.size.lower().split("x"))
         if w < 16 or h < 16:

@@ -32,7 +32,7 @@ import os
 
 import numpy as np
 
-from .atomic import discard, publish, temp_beside
+from .atomic import discard, publish, refuse_input, temp_beside
 from .errors import MissingDependency
 from .packing import Packing
 
@@ -97,6 +97,7 @@ def write_gsd(p: Packing, path, exact: bool = False):
     hoomd = _gsd_hoomd()
     fr = frame(p, exact)
     path = os.fspath(path)
+    refuse_input(p, path)
     tmp = temp_beside(path)
     try:
         with hoomd.open(tmp, mode="w") as out:

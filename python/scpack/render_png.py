@@ -21,7 +21,7 @@ import os
 
 import numpy as np
 
-from .atomic import discard, publish, temp_beside
+from .atomic import discard, publish, refuse_input, temp_beside
 from .errors import MissingDependency
 from .packing import Packing
 
@@ -69,6 +69,7 @@ def render_png(p: Packing, path, color: str = "contacts", size=(800, 600), exact
     """Render `p` into the PNG `path` (written atomically: a temporary file beside it, renamed)."""
     if color not in ("contacts", "ends"):
         raise ValueError(f"color = {color!r}: expected 'contacts' or 'ends'")
+    refuse_input(p, os.fspath(path))
     data, modifiers, pipeline, vis = _ovito()
     dc = data_collection(p, exact)
     parts = dc.particles_

@@ -4,7 +4,9 @@
 # tmpfs), the checkpoint on another filesystem than the output, an output that is an input.
 # Each: the expected exit code, one clear line on stderr, the inputs and any previous output
 # byte for byte as they were, no file under the output name unless it is complete, and no
-# temporary file left behind. A table of the cases and their outcome is printed.
+# temporary file left behind. Outputs that are devices, FIFOs or links, sc_analyze's output that
+# is an input, a checkpoint.path that names a file the run did not write, a NUL in a path.
+# A table of the cases and their outcome is printed.
 #   faults.sh SC_JAM SC_ANALYZE H5_COMPARE WORKDIR
 set -u
 sc_jam=$1 sc_analyze=$2 compare=$3 work=$4
@@ -106,6 +108,84 @@ expect F11 "sc_jam --from: output is the input" 2 'is the --from file' ref.h5 --
   "$sc_jam" --from ref.h5 --protocol bulk --output ./ref.h5 --quiet
 expect F12 "sc_jam: checkpoint is the output" 2 'checkpoint.path = "prev.h5": is the output file' prev.h5 -- \
   "$sc_jam" ckpt_is_out.json --output prev.h5 --quiet
+# --- outputs that are not regular files (issue 28, items 1-3) ----------------------------------
+# rename() puts a regular file in place of whatever the name held: for root even a device.
+# Device nodes are made here (a character device as /dev/null is, 1:3), never the system's.
+mkfifo fifo.out
+special_ok() { [[ -p fifo.out ]] || fail "$1: fifo.out is no longer a FIFO"; [[ -z $can_dev || -c dev.out ]] || fail "$1: dev.out is no longer a character device"; }
+can_dev=; mknod dev.out c 1 3 2> /dev/null && can_dev=yes
+if [[ -n $can_dev ]]; then
+  expect F24 "sc_jam: output is a character device" 2 'output.path = "dev.out": is a character device' - -- \
+    "$sc_jam" cfg.json --output dev.out --quiet --threads 1
+  special_ok F24
+  expect F25 "sc_jam --from: output is a character device" 2 'is a character device' - -- \
+    "$sc_jam" --from ref.h5 --protocol bulk --output dev.out --quiet --threads 1
+  special_ok F25
+  expect F26 "sc_analyze: output is a character device" 2 '--output dev.out: is a character device' - -- \
+    "$sc_analyze" ref.h5 --output dev.out --quiet
+  special_ok F26
+else
+  for id in F24 F25 F26; do skip $id "output is a character device" "mknod not permitted (not root)"; done
+fi
+expect F27 "sc_jam: output is a FIFO" 2 'output.path = "fifo.out": is a FIFO' - -- \
+  "$sc_jam" cfg.json --output fifo.out --quiet --threads 1
+expect F28 "sc_analyze: output is a FIFO" 2 '--output fifo.out: is a FIFO' - -- "$sc_analyze" ref.h5 --output fifo.out --quiet
+special_ok F28
+ln -s ref.h5 link.out
+expect F29 "sc_jam: output is a symbolic link" 2 'output.path = "link.out": is a symbolic link' ref.h5 -- \
+  "$sc_jam" cfg.json --output link.out --quiet --threads 1
+[[ -L link.out ]] || fail "F29: link.out is no longer a link"
+# sc_analyze's output is one of its inputs: by name, by another name, through a folder, a hard link
+mkdir -p in_dir && cp ref.h5 in_dir/a.h5 && cp ref.h5 in_dir/b.h5
+ln in_dir/a.h5 hard.h5
+expect F30 "sc_analyze: output is the input" 2 '--output ref.h5 is an input (ref.h5)' ref.h5 -- \
+  "$sc_analyze" ref.h5 --output ref.h5 --quiet
+expect F31 "sc_analyze: output is a file of an input folder" 2 'is an input (in_dir/b.h5)' in_dir/b.h5 -- \
+  "$sc_analyze" in_dir --output ./in_dir/../in_dir/b.h5 --quiet
+expect F32 "sc_analyze: output is a hard link to an input" 2 '--output hard.h5 is an input (in_dir/a.h5)' hard.h5 -- \
+  "$sc_analyze" in_dir --output hard.h5 --quiet
+# checkpoint.path names a file this run did not write: refused before the run, the file kept
+echo "not a checkpoint" > victim.txt
+ckpt_cfg '"path":"victim.txt"' > ckpt_victim.json
+expect F33 "sc_jam: checkpoint.path names an unrelated file" 2 'checkpoint.path = "victim.txt": a file is already there' victim.txt -- \
+  "$sc_jam" ckpt_victim.json --output out33.h5 --quiet --threads 1
+[[ $(cat victim.txt) == "not a checkpoint" ]] || fail "F33: victim.txt changed"
+ckpt_cfg '"path":"ref.h5"' > ckpt_ref.json
+expect F34 "sc_jam: checkpoint.path names an older packing" 2 'checkpoint.path = "ref.h5": a file is already there' ref.h5 -- \
+  "$sc_jam" ckpt_ref.json --output out34.h5 --quiet --threads 1
+cp ref.h5 out35.h5.ckpt
+expect F35 "sc_jam: a file at the default <output>.ckpt" 2 'checkpoint.path = "out35.h5.ckpt": a file is already there' out35.h5.ckpt -- \
+  "$sc_jam" cfg.json --output out35.h5 --quiet --threads 1
+cmp -s ref.h5 out35.h5.ckpt || fail "F35: out35.h5.ckpt changed"
+# a NUL in a path: a C string would end there ("a\0b.h5" wrote ./a, then removed it)
+printf '{"scene":{"n":128,"alpha":2,"large_fraction":0,"phi":0.75},"output":{"path":"nul\\u0000b.h5"}}' > nul.json
+expect F36 "sc_jam: a NUL in output.path" 2 'output.path = "nul\u0000b.h5": must not contain a NUL character' - -- \
+  "$sc_jam" nul.json --quiet --threads 1
+compgen -G 'nul*.h5' > /dev/null && fail "F36: a file was written: $(compgen -G 'nul*.h5')"
+printf '{"scene":{"n":128,"alpha":2,"large_fraction":0,"phi":0.75},"checkpoint":{"path":"c\\u0000.ckpt"}}' > nul_ckpt.json
+expect F37 "sc_jam: a NUL in checkpoint.path" 2 'checkpoint.path = "c\u0000.ckpt": must not contain a NUL character' - -- \
+  "$sc_jam" nul_ckpt.json --output out37.h5 --quiet --threads 1
+# the checkpoint this run wrote is removed at its end; a file put under its name mid-run is
+# neither overwritten by the later checkpoints nor removed (a 5 s run, checkpoints every 100 steps)
+printf '{"scene":{"n":512,"alpha":3,"phi":0.66,"seed":4},"run":{"check_interval":100},"checkpoint":{"path":"swap.ckpt","every_steps":100}}' > swap.json
+swap_run() {
+  "$sc_jam" swap.json --output swap.h5 --quiet --threads 1 & local pid=$!
+  local k=0; while [[ ! -e swap.ckpt && $k -lt 500 ]]; do sleep 0.01; k=$((k + 1)); done
+  [[ -e swap.ckpt ]] && kill -0 $pid 2> /dev/null && echo swapped > swap.state
+  cp ref.h5 swap.other && mv swap.other swap.ckpt
+  wait $pid
+}
+rm -f swap.state
+cases=$((cases + 1))
+swap_run > F38.out 2> F38.err; rc=$?
+if [[ $rc -ne 0 ]]; then fail "F38: exit $rc: $(cat F38.err)"
+elif [[ ! -e swap.state ]]; then fail "F38: the run ended before its first checkpoint could be replaced"
+elif ! cmp -s swap.ckpt ref.h5; then fail "F38: the file put in place of the checkpoint was overwritten or removed"
+elif ! grep -q -F 'not written to swap.ckpt: another file is there now' F38.err; then fail "F38: no warning: $(cat F38.err)"
+else row F38 "sc_jam: its checkpoint replaced by another file mid-run" "ok (exit 0): the file kept; $(head -c 90 F38.err)..."; fi
+ckpt_cfg '"every_steps":500,"path":"own.ckpt"' > own.json
+"$sc_jam" own.json --output own.h5 --quiet --threads 1 || fail "F38b: the plain checkpointed run"
+[[ ! -e own.ckpt ]] || fail "F38b: the run's own checkpoint was not removed at its end"
 # --- the disk full: a file-size limit ---------------------------------------------------------
 expect F13 "sc_jam: file-size limit on the output (SIGXFSZ default)" 1 'cannot write prev.h5: File too large' prev.h5 -- \
   limit 64 "$sc_jam" cfg.json --output prev.h5 --quiet --threads 1

@@ -7,9 +7,11 @@ out, the box matrices of the two conventions from their definitions, what gsd an
 back. Prints one line per check; exits 1 on the first failure.
 """
 
+import hashlib
 import json
 import os
 import shutil
+import stat
 import subprocess
 import sys
 
@@ -237,6 +239,43 @@ r = run(SCPACK, "export", "packing.h5")
 ok(r.returncode == 2 and "--gsd" in r.stderr, "export without --gsd: usage error, exit 2")
 r = run(SCPACK, "export", "packing.h5", "--gsd", "no_such_folder/x.gsd")
 ok(r.returncode == 2 and "no_such_folder" in r.stderr, "export into a missing folder: exit 2")
+# an export never replaces its input (by identity: the same name, another name, a hard link) nor
+# a device, a FIFO or a symbolic link (devices made here, never the system's)
+sum_before = hashlib.sha256(open("packing.h5", "rb").read()).hexdigest()
+if os.path.lexists("hard_link.h5"):
+    os.remove("hard_link.h5")
+os.link("packing.h5", "hard_link.h5")
+for target in ("packing.h5", "./packing.h5", "hard_link.h5"):
+    r = run(SCPACK, "export", "packing.h5", "--gsd", target)
+    ok(r.returncode == 2 and "never overwritten" in r.stderr, f"export packing.h5 --gsd {target}: exit 2 ({r.stderr.strip()})")
+ok(hashlib.sha256(open("packing.h5", "rb").read()).hexdigest() == sum_before, "packing.h5 unchanged by the exports onto it")
+try:
+    scpack.export_gsd(p, "hard_link.h5")
+    ok(False, "scpack.export_gsd over the packing's own file raises")
+except scpack.ScpackError as e:
+    ok("never overwritten" in str(e), f"scpack.export_gsd over the packing's own file raises ScpackError ({e})")
+os.remove("hard_link.h5")
+specials = []
+if os.path.lexists("fifo.gsd"):
+    os.remove("fifo.gsd")
+os.mkfifo("fifo.gsd")
+specials.append(("fifo.gsd", "a FIFO", stat.S_ISFIFO))
+if os.path.lexists("link.gsd"):
+    os.remove("link.gsd")
+os.symlink("packing.h5", "link.gsd")
+specials.append(("link.gsd", "a symbolic link", stat.S_ISLNK))
+try:
+    if os.path.lexists("null.gsd"):
+        os.remove("null.gsd")
+    os.mknod("null.gsd", 0o666 | stat.S_IFCHR, os.makedev(1, 3))  # as /dev/null; needs root
+    specials.append(("null.gsd", "a character device", stat.S_ISCHR))
+except (PermissionError, OSError):
+    print("skip: no character device node here (not root)")
+for name, what, is_kind in specials:
+    r = run(SCPACK, "export", "packing.h5", "--gsd", name)
+    ok(r.returncode == 2 and what in r.stderr and is_kind(os.lstat(name).st_mode),
+       f"export --gsd {name}: exit 2, '{r.stderr.strip()}', still {what}")
+    os.remove(name)
 r = run(SCPACK, "render", "packing.h5", "--png", "x.png", "--size", "big")
 ok(r.returncode == 2 and "--size big" in r.stderr and not os.path.exists("x.png"), "render --size big: exit 2")
 

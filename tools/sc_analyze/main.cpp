@@ -3,7 +3,8 @@
 // Reads packing files that sc_jam wrote, recomputes each packing's observables from its stored
 // contacts, refits its moduli, fits across packings per aspect ratio and across aspect ratios,
 // and writes one JSON file (README.md beside this file). Exit codes: 0 written; 2 bad command
-// line, or no usable packing left (nothing written); 1 the output could not be written.
+// line (an output that is an input, or not a regular file), or no usable packing left
+// (nothing written); 1 the output could not be written.
 
 #include <csignal>
 #include <cstdio>
@@ -90,6 +91,21 @@ int main(int argc, char** argv)
     a.include_unconverged = include_unconverged;
 
     Inputs const in = find_inputs(paths);
+    // The output is never one of the inputs (by identity: another name for the same file, or a
+    // file found in a given folder) and never anything but a new name or a regular file.
+    if (std::string const why = scjam::unfit_target(output); !why.empty())
+    {
+        std::cerr << "sc_analyze: --output " << output << ": " << why << "; nothing written\n";
+        return 2;
+    }
+    if (scjam::FileId const out_id = scjam::file_id(output); out_id.exists())
+        for (auto const& path : in.files)
+            if (scjam::file_id(path) == out_id)
+            {
+                std::cerr << "sc_analyze: --output " << output << " is an input (" << path
+                          << "): inputs are never overwritten; nothing written\n";
+                return 2;
+            }
     for (auto const& p : in.problems)
         std::cerr << "sc_analyze: " << p << "\n", a.warnings.push_back(p);
     a.files_found = in.files.size();

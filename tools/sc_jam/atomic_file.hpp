@@ -6,8 +6,14 @@
 // before is untouched, and the error says why in the system's words. Used by sc_jam for its
 // packings and checkpoints (their HDF5 image is built in memory first, h5util.hpp) and by
 // sc_analyze; nothing here knows about HDF5.
+//
+// Only a new name or a regular file is ever replaced: rename() would as readily put a regular
+// file in place of a device (/dev/null, for root), a FIFO, a socket or a symbolic link, so
+// those are refused (unfit_target) before anything is written, and again just before the
+// rename.
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -25,6 +31,49 @@ struct WriteError : std::runtime_error
     using std::runtime_error::runtime_error;
 };
 
+// A file's identity on its filesystem: what "the same file" means whatever the names (a
+// relative and an absolute path, a hard link). {0, 0}: no file.
+struct FileId
+{
+    dev_t dev = 0;
+    ino_t ino = 0;
+    bool exists() const { return dev != 0 || ino != 0; }
+    bool operator==(FileId const&) const = default;
+};
+
+// The identity of the file `path` names (following symbolic links); {0, 0} when there is none.
+inline FileId file_id(std::string const& path)
+{
+    struct stat st{};
+    if (::stat(path.c_str(), &st) != 0)
+        return {};
+    return {st.st_dev, st.st_ino};
+}
+
+// Why `path` cannot be replaced by an atomic write, or "" when it can: it must name nothing
+// yet, or a regular file. Errors other than "no such file" are left to the write itself.
+inline std::string unfit_target(std::string const& path)
+{
+    if (path.find('\0') != std::string::npos)
+        return "the path contains a NUL character";
+    if (path.empty())
+        return "the path is empty";
+    struct stat st{};
+    if (::lstat(path.c_str(), &st) != 0)
+        return "";
+    char const* what = S_ISREG(st.st_mode)    ? nullptr
+                       : S_ISDIR(st.st_mode)  ? "a directory"
+                       : S_ISLNK(st.st_mode)  ? "a symbolic link"
+                       : S_ISCHR(st.st_mode)  ? "a character device"
+                       : S_ISBLK(st.st_mode)  ? "a block device"
+                       : S_ISFIFO(st.st_mode) ? "a FIFO"
+                       : S_ISSOCK(st.st_mode) ? "a socket"
+                                              : "not a regular file";
+    if (!what)
+        return "";
+    return std::string("is ") + what + ": only a new file or a regular file is ever replaced";
+}
+
 // The temporary file an atomic write fills before renaming it to `path`: hidden, beside it,
 // and named by the process.
 inline std::filesystem::path temp_path_beside(std::string const& path)
@@ -36,10 +85,12 @@ inline std::filesystem::path temp_path_beside(std::string const& path)
     return dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
 }
 
-// Write `size` bytes to `path` atomically. Throws WriteError: "why (what was done)"; the
-// caller names the path.
-inline void write_file_atomic(std::string const& path, void const* data, std::size_t size)
+// Write `size` bytes to `path` atomically; returns the identity of the file written. Throws
+// WriteError: "why (what was done)"; the caller names the path.
+inline FileId write_file_atomic(std::string const& path, void const* data, std::size_t size)
 {
+    if (std::string const why = unfit_target(path); !why.empty())
+        throw WriteError(why + " (nothing written)");
     std::string const tmp = temp_path_beside(path).string();
     int const fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (fd < 0)
@@ -67,8 +118,17 @@ inline void write_file_atomic(std::string const& path, void const* data, std::si
     }
     if (::fsync(fd) != 0)
         fail("syncing", errno, true);
+    struct stat st{};
+    if (::fstat(fd, &st) != 0)
+        fail("inspecting", errno, true);
     if (::close(fd) != 0)
         fail("closing", errno, false);
+    // again: the name may have become a device or a link while the bytes were written
+    if (std::string const why = unfit_target(path); !why.empty())
+    {
+        ::unlink(tmp.c_str());
+        throw WriteError(why + " (the temporary file " + tmp + " removed; nothing written)");
+    }
     if (::rename(tmp.c_str(), path.c_str()) != 0)
         fail("renaming", errno, false);
     // the rename itself reaches the disk with the directory (best effort: not every
@@ -82,11 +142,12 @@ inline void write_file_atomic(std::string const& path, void const* data, std::si
         ::fsync(dfd);
         ::close(dfd);
     }
+    return {st.st_dev, st.st_ino};
 }
 
-inline void write_file_atomic(std::string const& path, std::string const& bytes)
+inline FileId write_file_atomic(std::string const& path, std::string const& bytes)
 {
-    write_file_atomic(path, bytes.data(), bytes.size());
+    return write_file_atomic(path, bytes.data(), bytes.size());
 }
 
 } // namespace scjam

@@ -72,6 +72,9 @@ void check_type(Key const& k, json const& v)
     case Type::string:
         if (!v.is_string())
             fail(k.path(), v, "must be a string");
+        // a C string ends at a NUL: a path "a\0b" would write "a" and report "a\0b"
+        if (v.get_ref<std::string const&>().find('\0') != std::string::npos)
+            fail(k.path(), v, "must not contain a NUL character (\\u0000)");
         break;
     case Type::boolean:
         if (!v.is_boolean())

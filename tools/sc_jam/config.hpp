@@ -50,9 +50,12 @@ ParsedConfig parse_config_over_stored(std::string const& stored_resolved, std::s
 void validate_settings(Settings const& s);
 
 // The files a run will write, checked before it starts (after the command-line overrides):
-// output.path and `checkpoint_path` (empty: none, the protocols of --from) are not
-// directories, their directories exist and are writable, the checkpoint is not the output,
-// and neither output is one of `inputs` (the config file, --from's packing). Throws ConfigError.
-void validate_paths(Settings const& s, std::string const& checkpoint_path, std::vector<std::string> const& inputs);
+// output.path and `checkpoint_path` (empty: none, the protocols of --from) are new names or
+// regular files (never a directory, device, FIFO, socket or symbolic link), their directories
+// exist and are writable, the checkpoint is not the output, neither output is one of `inputs`
+// (the config file, --from's packing), and nothing is at `checkpoint_path` yet unless it is
+// `resume_from`, the checkpoint this run continues. Throws ConfigError.
+void validate_paths(Settings const& s, std::string const& checkpoint_path, std::vector<std::string> const& inputs,
+                    std::string const& resume_from = "");
 
 } // namespace scjam

@@ -1,6 +1,7 @@
 // The checks of a parsed config (config.hpp): values (validate_settings, mostly the library's
 // own checks) and the files a run will write (validate_paths).
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "atomic_file.hpp"
 #include "backends.hpp"
 #include "config_keys.hpp"
 #include "scpack/geometry/spherocylinder.hpp"
@@ -116,6 +118,8 @@ void check_writable(std::string const& field, std::string const& path)
         fail(field, path, "its directory is not a directory");
     if (::access(dir.c_str(), W_OK | X_OK) != 0)
         fail(field, path, "its directory is not writable (" + std::string(std::strerror(errno)) + ")");
+    if (std::string const why = unfit_target(path); !why.empty())
+        fail(field, path, why);
 }
 
 bool same_file(std::string const& a, std::string const& b)
@@ -126,7 +130,8 @@ bool same_file(std::string const& a, std::string const& b)
 
 } // namespace
 
-void validate_paths(Settings const& s, std::string const& checkpoint_path, std::vector<std::string> const& inputs)
+void validate_paths(Settings const& s, std::string const& checkpoint_path, std::vector<std::string> const& inputs,
+                    std::string const& resume_from)
 {
     check_writable("output.path", s.output_path);
     for (auto const& in : inputs)
@@ -138,6 +143,16 @@ void validate_paths(Settings const& s, std::string const& checkpoint_path, std::
     // (the checkpoint of --resume is an input and the checkpoint path at once: meant so)
     if (same_file(checkpoint_path, s.output_path))
         fail("checkpoint.path", checkpoint_path, "is the output file");
+    // The run overwrites its checkpoint and removes it when it ends: only a file this run
+    // writes, or the checkpoint it continues. Anything else already there (an earlier run's
+    // checkpoint, a packing, any file) is left alone, and the run does not start.
+    struct stat st{};
+    bool const there = ::lstat(checkpoint_path.c_str(), &st) == 0;
+    if (there && !(!resume_from.empty() && same_file(checkpoint_path, resume_from)))
+        fail("checkpoint.path", checkpoint_path,
+             "a file is already there, and a run overwrites and removes only checkpoints it wrote itself or continues"
+             " (an earlier run's checkpoint? continue it with sc_jam --resume " + checkpoint_path +
+             "; else remove it or choose another checkpoint.path)");
 }
 
 } // namespace scjam

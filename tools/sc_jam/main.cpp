@@ -228,7 +228,7 @@ int main(int argc, char** argv)
             inputs.push_back(config_path);
         if (responding)
             inputs.push_back(from);
-        validate_paths(s, responding ? "" : ckpt_path, inputs); // --from keeps no checkpoint
+        validate_paths(s, responding ? "" : ckpt_path, inputs, resume); // --from keeps no checkpoint
         pc.resolved = resolved_config(pc.settings);
     }
     catch (ConfigError const& e)
@@ -265,12 +265,19 @@ int main(int argc, char** argv)
     // stays as it was, and the packing may still be written at the end. ckpt_error: why the
     // latest write failed, empty when it did not.
     std::string ckpt_error;
+    // The checkpoint file this run may remove when it ends: the one it last wrote, else the one
+    // it continues (validate_paths saw to it that nothing else was at ckpt_path).
+    FileId ckpt_owned = resuming ? file_id(resume) : FileId{};
     hooks.write_checkpoint = [&](Checkpoint const& c) {
         HoldSignals hold; // a second signal cannot cut the checkpoint short
         bool const was_failing = !ckpt_error.empty();
         try
         {
-            write_checkpoint(ckpt_path, c, pc.given, pc.resolved, prov0);
+            // never over a file this run did not write (another run's, or one put there by hand)
+            if (file_id(ckpt_path) != ckpt_owned)
+                throw WriteError("another file is there now, not the checkpoint this run wrote or continues: left as it "
+                                 "is");
+            ckpt_owned = write_checkpoint(ckpt_path, c, pc.given, pc.resolved, prov0);
             ckpt_error.clear();
             if (was_failing)
                 std::cerr << (live_shown ? "\n" : "") << "sc_jam: checkpoint at step " << c.resume.fire.step
@@ -356,11 +363,8 @@ int main(int argc, char** argv)
                       << ckpt_path << ")\n";
         return 1;
     }
-    if (!s.checkpoint_keep)
-    {
-        std::error_code ec;
-        std::filesystem::remove(ckpt_path, ec);
-    }
+    if (!s.checkpoint_keep && ckpt_owned.exists() && file_id(ckpt_path) == ckpt_owned)
+        ::unlink(ckpt_path.c_str()); // only while it is still the file this run wrote or continued
     note_late_signal(respond ? "the protocols" : "the jam's last check window");
     bool const converged = r.status == scpack::minimize::Status::converged && unconverged_steps(response) == 0;
     if (json_summary || !quiet)

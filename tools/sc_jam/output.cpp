@@ -24,7 +24,7 @@ using h5::Handle;
 
 // Fill an in-memory file through `fill`, then write its bytes atomically (atomic_file.hpp):
 // the name gets the whole file or keeps what it had.
-template <class Fill> void atomic_h5(std::string const& path, Fill const& fill)
+template <class Fill> FileId atomic_h5(std::string const& path, Fill const& fill)
 {
     std::vector<unsigned char> bytes;
     {
@@ -32,7 +32,7 @@ template <class Fill> void atomic_h5(std::string const& path, Fill const& fill)
         fill(hid_t(f));
         bytes = h5::image(f);
     }
-    write_file_atomic(path, bytes.data(), bytes.size());
+    return write_file_atomic(path, bytes.data(), bytes.size());
 }
 
 } // namespace
@@ -67,11 +67,11 @@ void write_packing(std::string const& path, Outcome const& o, Settings const& s,
     });
 }
 
-void write_checkpoint(std::string const& path, Checkpoint const& c, std::string const& config_given,
-                      std::string const& config_resolved, Provenance const& prov)
+FileId write_checkpoint(std::string const& path, Checkpoint const& c, std::string const& config_given,
+                        std::string const& config_resolved, Provenance const& prov)
 {
     h5::quiet();
-    atomic_h5(path, [&](hid_t f) {
+    return atomic_h5(path, [&](hid_t f) {
         h5::Sink sink(f);
         layout::checkpoint(sink, c, config_given, config_resolved, prov);
     });

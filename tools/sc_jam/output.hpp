@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "atomic_file.hpp" // FileId
 #include "input.hpp" // read_checkpoint, for the callers that include this header
 #include "settings.hpp"
 
@@ -22,7 +23,9 @@ Provenance make_provenance(Outcome const* o, Settings const& s, std::string cons
 void write_packing(std::string const& path, Outcome const& o, Settings const& s, std::string const& config_given,
                    std::string const& config_resolved, Provenance const& prov, Response const* response = nullptr);
 
-void write_checkpoint(std::string const& path, Checkpoint const& c, std::string const& config_given,
-                      std::string const& config_resolved, Provenance const& prov);
+// Returns the identity of the file written: the run removes at its end only a checkpoint
+// that is still this file.
+FileId write_checkpoint(std::string const& path, Checkpoint const& c, std::string const& config_given,
+                        std::string const& config_resolved, Provenance const& prov);
 
 } // namespace scjam

@@ -27,6 +27,8 @@ void write_response_copy(std::string const& input, std::string const& output, Re
                          ProtocolSettings const& p, std::string const& command_line)
 {
     h5::quiet();
+    if (file_id(input).exists() && file_id(input) == file_id(output))
+        throw WriteError(output + " is the input packing " + input + ": it is never overwritten (nothing written)");
     // the input's bytes, changed in memory: the input is only read, and the output gets the
     // whole file or keeps what it had (atomic_file.hpp)
     std::vector<unsigned char> bytes;
