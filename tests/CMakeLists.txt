@@ -49,6 +49,7 @@ set(SCPACK_BACKEND_TESTS
   test_two_point_engine.cpp
   test_exact_geometry.cpp
   test_response.cpp
+  test_pressure_target.cpp
 )
 # Backend tests that need Eigen (the fits): host compilers only (omp, thrust-omp).
 set(host_only_srcs test_moduli.cpp)
@@ -74,10 +75,10 @@ add_executable(scpack_tests_omp ${backend_srcs} ${host_only_srcs} ${SCPACK_CATCH
 target_link_libraries(scpack_tests_omp PRIVATE scpack::scpack scpack_eigen ${SCPACK_CATCH_MAIN})
 target_include_directories(scpack_tests_omp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 scpack_test_one_tu(scpack_tests_omp)
-# The OpenMP backend at 1 and 2 threads (results must not depend on it). The two slowest cases
-# (single precision near jamming, 52 s at 1 thread here; the near-parallel stall, 24 s: two
-# thirds of the executable's time) run at 2 threads and on Thrust-OMP only, to keep CI short.
-add_test(NAME omp_1thread COMMAND scpack_tests_omp "~single precision*" "~near-parallel contacts*")
+# The OpenMP backend at 1 and 2 threads (results must not depend on it). The slowest cases
+# (single precision near jamming, 52 s at 1 thread here; the near-parallel stall, 24 s; the
+# pressure ladder, 53 s at 2 threads) run at 2 threads and on Thrust-OMP only, to keep CI short.
+add_test(NAME omp_1thread COMMAND scpack_tests_omp "~single precision*" "~near-parallel contacts*" "~[ladder]")
 set_tests_properties(omp_1thread PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 add_test(NAME omp_2threads COMMAND scpack_tests_omp)
 # Short spins: libgomp's default spin at every barrier beside another test (ctest -j) costs

@@ -41,6 +41,12 @@ add_test(NAME sc_jam_kill_resume
 add_test(NAME sc_jam_protocol
   COMMAND bash ${tools_src}/protocol.sh $<TARGET_FILE:sc_jam> ${work}/protocol)
 
+if(TARGET sc_analyze)
+  add_test(NAME sc_jam_pressure
+    COMMAND bash ${tools_src}/pressure.sh $<TARGET_FILE:sc_jam> $<TARGET_FILE:sc_analyze> ${work}/pressure)
+  set_tests_properties(sc_jam_pressure PROPERTIES LABELS tools TIMEOUT 300)
+endif()
+
 # with scpack._core built: the installed Python package too (python/CMakeLists.txt)
 set(consumer_python "")
 if(TARGET scpack_python_core)

@@ -243,6 +243,11 @@ std::vector<scpack::box::Deformation> parse_protocol_list(std::string const& tex
     return parse_protocols(text, field);
 }
 
+std::vector<double> parse_target_list(std::string const& text, std::string const& field)
+{
+    return parse_targets(text, field);
+}
+
 ParsedConfig parse_config_over_stored(std::string const& stored_resolved, std::string const& overrides,
                                       std::string const& origin)
 {
@@ -255,6 +260,8 @@ ParsedConfig parse_config_over_stored(std::string const& stored_resolved, std::s
     {
         throw ConfigError(origin + ": the stored config is not valid JSON (" + std::string(e.what()) + ")");
     }
+    if (merged.is_object() && merged.contains("pressure") && merged["pressure"].is_object())
+        merged["pressure"]["targets"] = ""; // the search that made the file is not run again
     if (!overrides.empty())
     {
         json o;
@@ -269,8 +276,8 @@ ParsedConfig parse_config_over_stored(std::string const& stored_resolved, std::s
         if (!o.is_object())
             throw ConfigError("the config given with --from must be a JSON object");
         for (auto const& [section, value] : o.items())
-            if (section != "protocol" && section != "output" && section != "execution")
-                throw ConfigError(section + ": with --from only the protocol, output and execution sections may be "
+            if (section != "protocol" && section != "pressure" && section != "output" && section != "execution")
+                throw ConfigError(section + ": with --from only the protocol, pressure, output and execution sections may be "
                                             "given (the packing's model and run come from the file)");
         merged.merge_patch(o);
     }

@@ -40,8 +40,12 @@ std::string resolved_config(Settings const& s);
 // protocol.run's syntax ("bulk,shear"), for --protocol; `field` names it in messages.
 std::vector<scpack::box::Deformation> parse_protocol_list(std::string const& text, std::string const& field);
 
+// pressure.targets' syntax ("1e-4", "1e-2,1e-3", "1e-2:1e-7:2"), for --target-p.
+std::vector<double> parse_target_list(std::string const& text, std::string const& field);
+
 // --from: the packing file's stored (resolved) config with `overrides` (a JSON object holding
-// only protocol, output and execution sections; empty: none) merged over it.
+// only protocol, pressure, output and execution sections; empty: none) merged over it. The
+// stored pressure.targets is not carried over: --from searches only for targets given now.
 ParsedConfig parse_config_over_stored(std::string const& stored_resolved, std::string const& overrides,
                                       std::string const& origin);
 

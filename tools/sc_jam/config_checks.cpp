@@ -13,6 +13,7 @@
 #include "atomic_file.hpp"
 #include "backends.hpp"
 #include "config_keys.hpp"
+#include "output.hpp" // rung_output_path
 #include "scpack/geometry/spherocylinder.hpp"
 
 namespace scjam
@@ -66,6 +67,15 @@ void validate_settings(Settings const& s)
     if (!(pr.residual_tol >= 1.5e-8 && pr.residual_tol <= 1e-2))
         fail("protocol.residual_tol", pr.residual_tol, "must be in [1.5e-8, 1e-2]");
     if (pr.max_steps_per_step < 1) fail("protocol.max_steps_per_step", pr.max_steps_per_step, "must be >= 1");
+    auto const& ps = s.pressure.search;
+    if (!(ps.rel_tol > 0 && ps.rel_tol <= 0.5)) fail("pressure.rel_tol", ps.rel_tol, "must be in (0, 0.5]");
+    if (ps.max_trials < 1) fail("pressure.max_trials", ps.max_trials, "must be >= 1");
+    if (!(ps.max_ln_phi_step > 0 && ps.max_ln_phi_step <= 0.5))
+        fail("pressure.max_ln_phi_step", ps.max_ln_phi_step, "must be in (0, 0.5]");
+    if (!(ps.below_energy_factor > 0 && ps.below_energy_factor < 1))
+        fail("pressure.below_energy_factor", ps.below_energy_factor, "must be in (0, 1)");
+    if (!(ps.phi_min > 0 && ps.phi_min < 1)) fail("pressure.phi_min", ps.phi_min, "must be in (0, 1)");
+    if (ps.max_steps_per_trial < 1) fail("pressure.max_steps_per_trial", ps.max_steps_per_trial, "must be >= 1");
 
     // box: the same edge as init::random_packing
     int const n_large = int(std::lround(sc.large_fraction * sc.n));
@@ -137,6 +147,17 @@ void validate_paths(Settings const& s, std::string const& checkpoint_path, std::
     for (auto const& in : inputs)
         if (same_file(in, s.output_path))
             fail("output.path", s.output_path, "is an input (" + in + "): inputs are never overwritten");
+    // a ladder's rung files (output.cpp's rung_output_path), checked as output.path is
+    for (std::size_t k = 0; s.pressure.targets.size() > 1 && k < s.pressure.targets.size(); ++k)
+    {
+        std::string const rung = rung_output_path(s, k);
+        check_writable("output.path", rung);
+        for (auto const& in : inputs)
+            if (same_file(in, rung))
+                fail("output.path", s.output_path, "its rung file " + rung + " is an input (" + in + ")");
+        if (!checkpoint_path.empty() && same_file(checkpoint_path, rung))
+            fail("checkpoint.path", checkpoint_path, "is the rung file " + rung);
+    }
     if (checkpoint_path.empty())
         return;
     check_writable("checkpoint.path", checkpoint_path);

@@ -3,6 +3,7 @@
 #include "config_keys.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "scpack/geometry/near_parallel_rule_name.hpp"
@@ -58,6 +59,82 @@ std::vector<scpack::box::Deformation> parse_protocols(std::string const& text, s
             throw ConfigError(field + " = \"" + text + "\": " + item + " given twice");
         v.push_back(d);
     }
+    return v;
+}
+
+// pressure.targets: "" (none), a descending comma-separated list ("1e-3" or "1e-2,1e-3,1e-4"),
+// or a ladder "FROM:TO:PER_DECADE" (FROM > TO > 0; targets FROM 10^(-k/PER_DECADE) down to TO,
+// TO included when it falls on the grid within 1e-9 of a step).
+std::string targets_string(std::vector<double> const& v)
+{
+    std::ostringstream os;
+    os.precision(17);
+    for (std::size_t k = 0; k < v.size(); ++k)
+        os << (k ? "," : "") << v[k];
+    return os.str();
+}
+
+std::vector<double> parse_targets(std::string const& text, std::string const& field)
+{
+    auto bad = [&](std::string const& why) -> std::vector<double> {
+        throw ConfigError(field + " = \"" + text + "\": " + why);
+    };
+    auto number = [&](std::string item, char const* what) {
+        item.erase(0, item.find_first_not_of(" "));
+        item.erase(item.find_last_not_of(" ") + 1);
+        std::size_t used = 0;
+        double v = 0;
+        try
+        {
+            v = std::stod(item, &used);
+        }
+        catch (std::exception const&)
+        {
+            used = 0;
+        }
+        if (item.empty() || used != item.size())
+            bad(std::string(what) + " \"" + item + "\" is not a number");
+        if (!std::isfinite(v) || !(v > 0))
+            bad(std::string(what) + " " + item + " must be finite and > 0");
+        return v;
+    };
+    std::vector<double> v;
+    if (text.find_first_not_of(" ") == std::string::npos)
+        return v;
+    if (text.find(':') != std::string::npos)
+    {
+        std::vector<std::string> parts;
+        std::stringstream in(text);
+        std::string item;
+        while (std::getline(in, item, ':'))
+            parts.push_back(item);
+        if (parts.size() != 3)
+            return bad("a ladder is FROM:TO:PER_DECADE, e.g. 1e-2:1e-7:2");
+        double const from = number(parts[0], "FROM"), to = number(parts[1], "TO"), per = number(parts[2], "PER_DECADE");
+        if (!(from > to))
+            return bad("FROM must be above TO (a ladder descends)");
+        if (per != std::floor(per) || per > 100)
+            return bad("PER_DECADE must be an integer in [1, 100]");
+        double const span = std::log10(from / to) * per; // steps from FROM to TO
+        if (span > 1000)
+            return bad("more than 1000 rungs");
+        long long const n = (long long)std::floor(span + 1e-9);
+        for (long long k = 0; k <= n; ++k)
+            v.push_back(from * std::pow(10.0, -double(k) / per));
+        return v;
+    }
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ','))
+    {
+        double const x = number(item, "target");
+        if (!v.empty() && !(x < v.back()))
+            return bad("targets must descend (a ladder goes towards jamming): " + item + " after " +
+                       targets_string({v.back()}));
+        v.push_back(x);
+    }
+    if (v.size() > 1000)
+        return bad("more than 1000 rungs");
     return v;
 }
 
@@ -243,6 +320,28 @@ std::vector<Key> const& keys()
         INT("protocol", "max_steps_per_step",
             "FIRE step cap of each step's minimisation; a step reaching it is recorded not_converged (>= 1)",
             protocol.max_steps_per_step),
+        // --- pressure (docs/pressure_target.md) ---------------------------------------------
+        Key{"pressure", "targets", Type::string, json(),
+            "target pressures after the jam: \"\" none (a packing at scene.phi); \"1e-4\" one packing at that p "
+            "(written to output.path); a descending list \"1e-2,1e-3,1e-4\" or a ladder FROM:TO:PER_DECADE "
+            "(\"1e-2:1e-7:2\"), each rung from the one before, rung k written to <output stem>.rungKK.h5 "
+            "(--target-p overrides)",
+            [](Settings& s, json const& v) { s.pressure.targets = parse_targets(v.get<std::string>(), "pressure.targets"); },
+            [](Settings const& s) { return json(targets_string(s.pressure.targets)); }},
+        REAL("pressure", "rel_tol", "a rung is reached when |p - target| <= this times the target, in (0, 0.5]",
+             pressure.search.rel_tol),
+        INT("pressure", "max_trials", "minimisations per target before the rung is given up (>= 1)",
+            pressure.search.max_trials),
+        REAL("pressure", "max_ln_phi_step", "the largest change of ln phi between trials, in (0, 0.5]",
+             pressure.search.max_ln_phi_step),
+        REAL("pressure", "below_energy_factor",
+             "a trial ends early as below the target once E < this times E/p^2 of the nearest minimum above, "
+             "times target^2, in (0, 1)",
+             pressure.search.below_energy_factor),
+        REAL("pressure", "phi_min", "no trial below this volume fraction; a target that needs one is not reached, in (0, 1)",
+             pressure.search.phi_min),
+        INT("pressure", "max_steps_per_trial", "FIRE step cap of each trial's minimisation (>= 1)",
+            pressure.search.max_steps_per_trial),
     };
     Settings const defaults{};
     for (auto& key : v)

@@ -47,6 +47,9 @@ std::vector<std::string> sections();
 // protocol.run's syntax ("bulk,shear"); `field` names it in messages.
 std::vector<scpack::box::Deformation> parse_protocols(std::string const& text, std::string const& field);
 
+// pressure.targets' syntax (config_keys.cpp); `field` names it in messages.
+std::vector<double> parse_targets(std::string const& text, std::string const& field);
+
 // A value for a message (JSON, cut at 60 characters).
 std::string show(json const& v);
 // Throws ConfigError "<field> = <value>: <why>".

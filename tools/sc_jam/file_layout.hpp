@@ -259,6 +259,42 @@ template <class Sink> void series(Sink& f, scpack::protocol::ResponseSeries cons
     });
 }
 
+// /pressure: a packing at a target pressure, one rung of a search (docs/pressure_target.md):
+// the target, the ladder, and every trial minimisation of this rung in order (the last is this
+// file's packing).
+template <class Sink> void pressure(Sink& f, PressureRung const& rung, PressureSettings const& ps)
+{
+    using scpack::protocol::Trial;
+    auto const& r = rung.search;
+    auto per_trial = [&](auto get) {
+        using T = decltype(get(r.trials.front()));
+        std::vector<T> v;
+        for (auto const& t : r.trials)
+            v.push_back(get(t));
+        return column(v);
+    };
+    f.group("pressure", [&](auto& g) {
+        g.attr("reached", r.reached ? 1 : 0);
+        g.attr("message", r.message);
+        g.attr("rel_tol", double(ps.search.rel_tol));
+        g.attr("verdict_codes", std::string("0 reached, 1 above, 2 below, 3 unjammed, 4 below_early, 5 unconverged"));
+        g.scalar("target", double(r.target), unit::pressure);
+        g.scalar("rung", int(rung.index), unit::none);
+        g.array("targets", column(rung.targets), unit::pressure);
+        g.scalar("phi", r.trials.empty() ? 0.0 : double(r.trials.back().phi), unit::none);
+        g.scalar("p", r.trials.empty() ? 0.0 : double(r.trials.back().p), unit::pressure);
+        g.scalar("steps", (long long)r.steps, unit::none);
+        g.scalar("wall_seconds", double(r.wall_seconds), unit::wall_time);
+        g.array("trial_phi", per_trial([](Trial const& t) { return double(t.phi); }), unit::none);
+        g.array("trial_p", per_trial([](Trial const& t) { return double(t.p); }), unit::pressure);
+        g.array("trial_E", per_trial([](Trial const& t) { return double(t.energy); }), unit::energy);
+        g.array("trial_z", per_trial([](Trial const& t) { return double(t.z); }), unit::none);
+        g.array("trial_dz", per_trial([](Trial const& t) { return double(t.dz); }), unit::none);
+        g.array("trial_steps", per_trial([](Trial const& t) { return (long long)t.steps; }), unit::none);
+        g.array("trial_verdict", per_trial([](Trial const& t) { return int(t.verdict); }), unit::none);
+    });
+}
+
 // Where a response written by `sc_jam --from` came from (attributes of /response).
 struct ResponseSource
 {
@@ -293,7 +329,7 @@ inline constexpr int checkpoint_format_version = 1;
 // The whole file of a jam (with /response where the protocols ran on it).
 template <class Sink>
 void packing(Sink& f, Outcome const& o, Settings const& s, std::string const& given, std::string const& resolved,
-             Provenance const& prov, Response const* resp)
+             Provenance const& prov, Response const* resp, PressureRung const* rung = nullptr)
 {
     f.attr("format", std::string("scpack-packing"));
     f.attr("format_version", packing_format_version);
@@ -308,6 +344,8 @@ void packing(Sink& f, Outcome const& o, Settings const& s, std::string const& gi
     config_and_provenance(f, given, resolved, prov);
     if (resp)
         response(f, *resp, s.protocol);
+    if (rung)
+        pressure(f, *rung, s.pressure);
 }
 
 // A checkpoint: the packing's rods and box, the velocities and the FIRE and stopping-rule state.

@@ -100,7 +100,7 @@ int main(int argc, char** argv)
     bound_openmp_spinning(argv);
     CLI::App app{"sc_jam: a jammed packing of soft spherocylinders by FIRE minimisation, from a JSON config to an "
                  "HDF5 file. With no config, a small built-in default scene."};
-    std::string config_path, output, backend, resume, from, protocols;
+    std::string config_path, output, backend, resume, from, protocols, targets;
     int threads = -1;
     long long max_steps = 0;
     bool quiet = false, json_summary = false, print_default = false, print_reference = false;
@@ -116,6 +116,10 @@ int main(int argc, char** argv)
     app.add_option("--resume", resume, "continue from a checkpoint (its stored config is used)");
     CLI::Option* protocol_opt = app.add_option(
         "--protocol", protocols, "quasistatic protocols after the jam: bulk, shear or bulk,shear (overrides protocol.run)");
+    CLI::Option* targets_opt = app.add_option(
+        "--target-p", targets,
+        "target pressures after the jam: one (\"1e-4\"), a descending list (\"1e-2,1e-3\") or a ladder "
+        "FROM:TO:PER_DECADE (\"1e-2:1e-7:2\") (overrides pressure.targets; with --from: from that packing)");
     app.add_option("--from", from,
                    "run the protocols on this packing file (written by sc_jam; only read) instead of jamming; its "
                    "stored config is used, CONFIG may give protocol, output and execution sections");
@@ -212,10 +216,13 @@ int main(int argc, char** argv)
             pc.settings.set_params([&](auto& p) { p.max_steps = max_steps; });
         if (protocol_opt->count() > 0)
             pc.settings.protocol.run = parse_protocol_list(protocols, "--protocol");
+        if (targets_opt->count() > 0)
+            pc.settings.pressure.targets = parse_target_list(targets, "--target-p");
         if (responding)
         {
-            if (pc.settings.protocol.run.empty())
-                throw ConfigError("--from needs --protocol bulk, shear or bulk,shear (or protocol.run)");
+            if (pc.settings.protocol.run.empty() && pc.settings.pressure.targets.empty())
+                throw ConfigError("--from needs --protocol bulk, shear or bulk,shear (or protocol.run), or "
+                                  "--target-p (or pressure.targets)");
             std::error_code ec;
             if (std::filesystem::equivalent(from, pc.settings.output_path, ec))
                 throw ConfigError("--output " + pc.settings.output_path + " is the --from file: it is never modified");
@@ -229,6 +236,8 @@ int main(int argc, char** argv)
         if (responding)
             inputs.push_back(from);
         validate_paths(s, responding ? "" : ckpt_path, inputs, resume); // --from keeps no checkpoint
+        if (responding && !s.pressure.targets.empty())
+            ckpt_path.clear();
         pc.resolved = resolved_config(pc.settings);
     }
     catch (ConfigError const& e)
@@ -242,7 +251,8 @@ int main(int argc, char** argv)
     // A file-size limit (ulimit -f) would kill sc_jam with SIGXFSZ in the middle of a write;
     // ignored, the write fails with EFBIG instead, and sc_jam says so and cleans up.
     ::signal(SIGXFSZ, SIG_IGN);
-    if (responding)
+    bool const searching = !s.pressure.targets.empty();
+    if (responding && !searching)
         return respond_from(from_file, from, s, *be, command_line, quiet, json_summary);
 
     bool const live = !quiet && !json_summary && ::isatty(STDERR_FILENO);
@@ -250,6 +260,7 @@ int main(int argc, char** argv)
     long long step0 = resuming ? ckpt.resume.fire.step : 0;
     Hooks hooks;
     hooks.resume = resuming ? &ckpt : nullptr;
+    hooks.start = responding ? &from_file.packing : nullptr; // --from with target pressures
     hooks.progress = [&](scpack::minimize::Progress const& p) {
         if (!live || p.elapsed < 2.0)
             return;
@@ -268,7 +279,8 @@ int main(int argc, char** argv)
     // The checkpoint file this run may remove when it ends: the one it last wrote, else the one
     // it continues (validate_paths saw to it that nothing else was at ckpt_path).
     FileId ckpt_owned = resuming ? file_id(resume) : FileId{};
-    hooks.write_checkpoint = [&](Checkpoint const& c) {
+    if (!ckpt_path.empty())
+        hooks.write_checkpoint = [&](Checkpoint const& c) {
         HoldSignals hold; // a second signal cannot cut the checkpoint short
         bool const was_failing = !ckpt_error.empty();
         try
@@ -292,6 +304,52 @@ int main(int argc, char** argv)
                           << "; the run goes on (further failures are not reported until one is written)\n";
         }
     };
+
+    // Target pressures: each rung reached is written as it ends (with its protocols), so an
+    // interrupted or failed ladder keeps the rungs before; a rung not reached writes nothing.
+    int rungs_written = 0, rungs_unconverged = 0;
+    std::vector<RungSummary> rung_summaries;
+    std::string targets_text;
+    for (double t : s.pressure.targets)
+        targets_text += (targets_text.empty() ? "" : ",") + (std::ostringstream() << t).str();
+    std::string rung_failure;
+    bool phi_limit = false;
+    if (searching)
+        hooks.rung = [&](Outcome const& ro, PressureRung const& rung) {
+            std::string const path = rung_output_path(s, std::size_t(rung.index));
+            if (live_shown)
+                std::fprintf(stderr, "\n"), live_shown = false;
+            rung_summaries.push_back({rung.search, path, 0});
+            if (!rung.search.reached)
+            {
+                std::ostringstream os;
+                phi_limit = rung.search.message.find("phi_min") != std::string::npos;
+                os << (phi_limit ? "pressure.phi_min = " : "pressure.targets = ")
+                   << (phi_limit ? std::to_string(s.pressure.search.phi_min) : targets_text) << ": target "
+                   << rung.search.target << " (rung " << rung.index << ") not reached after "
+                   << rung.search.trials.size() << " trials: " << rung.search.message;
+                rung_failure = os.str();
+                return;
+            }
+            Response rr;
+            bool const respond_here = !s.protocol.run.empty();
+            if (respond_here)
+                rr = be->respond(s, ro.packing); // Interrupted and errors go to the handlers below
+            HoldSignals hold;
+            write_packing(path, ro, s, pc.given, pc.resolved, make_provenance(&ro, s, command_line),
+                          respond_here ? &rr : nullptr, &rung);
+            ++rungs_written;
+            rungs_unconverged += unconverged_steps(rr) > 0;
+            rung_summaries.back().unconverged_protocol_steps = unconverged_steps(rr);
+            if (live)
+            {
+                auto const& t = rung.search.trials.back();
+                std::fprintf(stderr, "sc_jam: rung %d p %.4g (target %.4g) phi %.6f z %.3f dz %.4f: %zu trials, %lld steps, "
+                             "%.1f s -> %s\n",
+                             rung.index, t.p, rung.search.target, t.phi, t.z, t.dz, rung.search.trials.size(),
+                             rung.search.steps, rung.search.wall_seconds, path.c_str());
+            }
+        };
 
     Outcome o;
     try
@@ -327,6 +385,21 @@ int main(int argc, char** argv)
         std::cerr << "sc_jam: diverged after " << r.steps << " steps: " << r.message
                   << "; no packing written (try a smaller run.dt or fire.dt_max)\n";
         return 1;
+    }
+    if (searching && !o.searches.empty())
+    {
+        if (!s.checkpoint_keep && ckpt_owned.exists() && file_id(ckpt_path) == ckpt_owned)
+            ::unlink(ckpt_path.c_str());
+        note_late_signal("the pressure search");
+        if (json_summary || !quiet)
+            print_search_summary(o, rung_summaries, json_summary);
+        if (!rung_failure.empty())
+        {
+            std::cerr << "sc_jam: " << rung_failure << " (" << rungs_written << " rung file"
+                      << (rungs_written == 1 ? "" : "s") << " written before it)\n";
+            return phi_limit ? 2 : 3; // a target below pressure.phi_min is a request that cannot be met
+        }
+        return rungs_unconverged == 0 ? 0 : 3;
     }
     // the protocols start from the packing exactly as the file holds it (as --from would)
     Response response;

@@ -58,13 +58,26 @@ Provenance make_provenance(Outcome const* o, Settings const& s, std::string cons
 }
 
 void write_packing(std::string const& path, Outcome const& o, Settings const& s, std::string const& config_given,
-                   std::string const& config_resolved, Provenance const& prov, Response const* response)
+                   std::string const& config_resolved, Provenance const& prov, Response const* response,
+                   PressureRung const* rung)
 {
     h5::quiet();
     atomic_h5(path, [&](hid_t f) {
         h5::Sink sink(f);
-        layout::packing(sink, o, s, config_given, config_resolved, prov, response);
+        layout::packing(sink, o, s, config_given, config_resolved, prov, response, rung);
     });
+}
+
+std::string rung_output_path(Settings const& s, std::size_t k)
+{
+    if (s.pressure.targets.size() <= 1)
+        return s.output_path;
+    std::string stem = s.output_path;
+    if (stem.size() > 3 && stem.compare(stem.size() - 3, 3, ".h5") == 0)
+        stem.resize(stem.size() - 3);
+    char num[32];
+    std::snprintf(num, sizeof num, ".rung%02zu.h5", k);
+    return stem + num;
 }
 
 FileId write_checkpoint(std::string const& path, Checkpoint const& c, std::string const& config_given,

@@ -19,9 +19,15 @@ struct Provenance
 
 Provenance make_provenance(Outcome const* o, Settings const& s, std::string const& command_line);
 
-// With `response`: its /response group too (the protocols run on this packing).
+// With `response`: its /response group too (the protocols run on this packing); with `rung`,
+// its /pressure group (a packing at a target pressure).
 void write_packing(std::string const& path, Outcome const& o, Settings const& s, std::string const& config_given,
-                   std::string const& config_resolved, Provenance const& prov, Response const* response = nullptr);
+                   std::string const& config_resolved, Provenance const& prov, Response const* response = nullptr,
+                   PressureRung const* rung = nullptr);
+
+// The file of rung k of pressure.targets: output.path for a single target, else
+// "<output.path without .h5>.rungKK.h5" (KK: k with two digits at least).
+std::string rung_output_path(Settings const& s, std::size_t k);
 
 // Returns the identity of the file written: the run removes at its end only a checkpoint
 // that is still this file.

@@ -21,6 +21,26 @@
 namespace scjam
 {
 
+// The packing `m` holds, with its contacts and observables under the model's rule and under the
+// exact geometry (none after a divergence), into `out`.
+template <class M> void fill_packing(M& m, Outcome& out)
+{
+    out.packing = m.packing();
+    out.axis.resize(out.packing.size());
+    for (std::size_t i = 0; i < out.packing.size(); ++i)
+        out.axis[i] = scpack::body_axis(scpack::normalized(out.packing.quat[i]));
+    if (out.result.status == scpack::minimize::Status::diverged)
+        return;
+    out.contacts = m.contacts();
+    scpack::geometry::NearParallelRule const exact = scpack::geometry::NearParallelRule::exact;
+    out.contacts_exact = m.contacts(&exact);
+    double const k_n = double(m.params().contact.k_n);
+    out.obs = scpack::observables::compute_observables(out.packing, out.contacts, k_n);
+    out.obs_exact = scpack::observables::compute_observables(out.packing, out.contacts_exact, k_n);
+    out.exact_geometry =
+        scpack::observables::exact_geometry_diagnostics(out.packing, out.contacts_exact, out.obs, out.obs_exact);
+}
+
 // The run with one policy; params are that policy's (Settings::params or params_fire2).
 template <class Policy, class Backend>
 Outcome run_policy(Backend backend, Settings const& s, scpack::minimize::MinimizeParams<double, Policy> const& params,
@@ -33,8 +53,9 @@ Outcome run_policy(Backend backend, Settings const& s, scpack::minimize::Minimiz
     out.backend_name = backend.name();
     out.device = backend.device();
 
-    scpack::Packing<double> const start =
-        hooks.resume ? hooks.resume->packing : scpack::init::random_packing<double>(s.scene);
+    scpack::Packing<double> const start = hooks.resume ? hooks.resume->packing
+                                          : hooks.start  ? *hooks.start
+                                                         : scpack::init::random_packing<double>(s.scene);
     M m(std::move(backend), start, params);
     double wall_before = 0;
     if (hooks.resume)
@@ -75,23 +96,38 @@ Outcome run_policy(Backend backend, Settings const& s, scpack::minimize::Minimiz
     };
 
     out.result = m.minimize(hooks.progress, on_check);
-    out.packing = m.packing();
     out.skin = m.params().skin; // the skin used (run.skin = 0 picks it per box)
-    out.axis.resize(out.packing.size());
-    for (std::size_t i = 0; i < out.packing.size(); ++i)
-        out.axis[i] = scpack::body_axis(scpack::normalized(out.packing.quat[i]));
-    if (out.result.status != scpack::minimize::Status::diverged)
-    {
-        out.contacts = m.contacts();
-        scpack::geometry::NearParallelRule const exact = scpack::geometry::NearParallelRule::exact;
-        out.contacts_exact = m.contacts(&exact);
-        double const k_n = double(params.contact.k_n);
-        out.obs = scpack::observables::compute_observables(out.packing, out.contacts, k_n);
-        out.obs_exact = scpack::observables::compute_observables(out.packing, out.contacts_exact, k_n);
-        out.exact_geometry =
-            scpack::observables::exact_geometry_diagnostics(out.packing, out.contacts_exact, out.obs, out.obs_exact);
-    }
+    fill_packing(m, out);
     out.wall_seconds_total = wall_before + std::chrono::duration<double>(clock::now() - t0).count();
+
+    // Target pressures (docs/pressure_target.md), from the jam's minimum (or from an unjammed
+    // end: the search compresses). The search keeps no checkpoint: a signal stops it at the
+    // next check window with Interrupted (rungs already handed to hooks.rung stay written).
+    using scpack::minimize::Status;
+    bool const search = !s.pressure.targets.empty() &&
+                        (out.result.status == Status::converged || out.result.status == Status::unjammed);
+    if (!search)
+        return out;
+    auto stop = [](M& mm) {
+        if (int const sig = interrupt_signal)
+            throw Interrupted{sig, mm.fire_state().step, false};
+    };
+    scpack::protocol::PressureTarget<M> pt(m, s.pressure.search, stop);
+    for (std::size_t k = 0; k < s.pressure.targets.size(); ++k)
+    {
+        PressureRung rung;
+        rung.index = int(k);
+        rung.targets = s.pressure.targets;
+        rung.search = pt.reach(s.pressure.targets[k]);
+        out.searches.push_back(rung.search);
+        out.result = rung.search.last;
+        fill_packing(m, out);
+        out.wall_seconds_total = wall_before + std::chrono::duration<double>(clock::now() - t0).count();
+        if (hooks.rung)
+            hooks.rung(out, rung);
+        if (!rung.search.reached)
+            break;
+    }
     return out;
 }
 

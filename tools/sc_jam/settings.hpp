@@ -15,6 +15,7 @@
 #include "scpack/observables/contact_stats.hpp"
 #include "scpack/observables/exact_geometry.hpp"
 #include "scpack/packing.hpp"
+#include "scpack/protocol/pressure_target.hpp"
 #include "response.hpp"
 
 namespace scjam
@@ -36,6 +37,14 @@ inline scpack::init::RandomPackingSpec default_scene()
     s.phi = 0.65;
     return s;
 }
+
+// pressure.*: packings at target pressures (docs/pressure_target.md). Empty targets: a packing
+// at the scene's phi, as without this section.
+struct PressureSettings
+{
+    std::vector<double> targets; // descending; one: a packing at that p; more: a ladder
+    scpack::protocol::PressureTargetParams search{};
+};
 
 // Every setting of one run, resolved (defaults filled in) and validated.
 struct Settings
@@ -59,6 +68,7 @@ struct Settings
     std::string backend = "omp";
     int threads = 0; // 0: the backend's default
     ProtocolSettings protocol{}; // quasistatic protocols after the jam (or on a --from packing)
+    PressureSettings pressure{}; // target pressures after the jam (or from a --from packing)
 
     // Apply f to the parameters of both policies (the fields they share).
     template <class F> void set_params(F const& f)
@@ -92,11 +102,25 @@ struct Interrupted
     bool checkpoint = false; // the checkpoint of that step was written (the jam; never the protocols)
 };
 
+// One rung of a pressure search, beside its packing (an Outcome): which target of the ladder,
+// and the search's record (trials, steps, verdict).
+struct PressureRung
+{
+    int index = 0;               // 0-based, in the order of PressureSettings::targets
+    std::vector<double> targets; // the whole ladder
+    scpack::protocol::TargetResult search;
+};
+
+struct Outcome;
+
 struct Hooks
 {
     std::function<void(scpack::minimize::Progress const&)> progress;
     std::function<void(Checkpoint const&)> write_checkpoint; // at checkpoint boundaries and on interrupt
     Checkpoint const* resume = nullptr;                      // continue from this state
+    scpack::Packing<double> const* start = nullptr;          // else start here (--from), else random
+    // Each rung of a pressure search as it ends (reached or not), with its packing.
+    std::function<void(Outcome const&, PressureRung const&)> rung;
 };
 
 struct Outcome
@@ -114,6 +138,7 @@ struct Outcome
     std::string backend_name, device;
     int threads = 0;
     double skin = 0; // Verlet skin used
+    std::vector<scpack::protocol::TargetResult> searches; // pressure search, one per rung run
 };
 
 } // namespace scjam

@@ -136,6 +136,48 @@ void print_jam_summary(Outcome const& o, Settings const& s, Response const* resp
     }
 }
 
+void print_search_summary(Outcome const& o, std::vector<RungSummary> const& rungs, bool json)
+{
+    if (json)
+    {
+        nlohmann::json a = nlohmann::json::array();
+        for (auto const& r : rungs)
+        {
+            scpack::protocol::Trial const t = r.search.trials.empty() ? scpack::protocol::Trial{} : r.search.trials.back();
+            a.push_back({{"target", r.search.target},  {"reached", r.search.reached},
+                         {"message", r.search.message}, {"p", t.p},
+                         {"phi", t.phi},                {"z", t.z},
+                         {"dz", t.dz},                  {"E", t.energy},
+                         {"trials", r.search.trials.size()}, {"steps", r.search.steps},
+                         {"wall_seconds", r.search.wall_seconds}, {"output", r.output},
+                         {"unconverged_protocol_steps", r.unconverged_protocol_steps}});
+        }
+        std::cout << nlohmann::json{{"rungs", a},
+                                    {"steps", o.result.steps},
+                                    {"wall_seconds", o.wall_seconds_total},
+                                    {"backend", o.backend_name},
+                                    {"threads", o.threads}}
+                         .dump()
+                  << "\n";
+        return;
+    }
+    std::cout << "sc_jam: pressure search, " << rungs.size() << " rung(s), " << o.result.steps << " steps, "
+              << fmt(o.wall_seconds_total, 3) << " s (" << o.backend_name << ", " << o.device << ")\n"
+              << "  rung  target      p           phi        z       dz       trials  steps     s        file\n";
+    for (std::size_t k = 0; k < rungs.size(); ++k)
+    {
+        auto const& r = rungs[k];
+        scpack::protocol::Trial const t = r.search.trials.empty() ? scpack::protocol::Trial{} : r.search.trials.back();
+        char line[512];
+        std::snprintf(line, sizeof line, "  %-4zu  %-10.4g  %-10.4g  %-9.6f  %-6.3f  %-7.4f  %-6zu  %-8lld  %-7.1f  %s\n", k,
+                      r.search.target, t.p, t.phi, t.z, t.dz, r.search.trials.size(), r.search.steps,
+                      r.search.wall_seconds, r.search.reached ? r.output.c_str() : "(not reached: nothing written)");
+        std::cout << line;
+        if (r.unconverged_protocol_steps)
+            std::cout << "        warning: " << r.unconverged_protocol_steps << " protocol step(s) did not converge\n";
+    }
+}
+
 void print_response_summary(Response const& r, std::string const& from, std::string const& output, bool json)
 {
     if (json)

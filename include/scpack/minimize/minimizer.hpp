@@ -18,8 +18,10 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scpack/backends/backend_concept.hpp"
@@ -124,6 +126,12 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
             // every decision of this check is made: the state is a clean resume point
             if (on_check)
                 on_check(*this);
+            if (caller_end_)
+            {
+                ends(res, caller_end_->first, caller_end_->second);
+                caller_end_.reset();
+                break;
+            }
         }
         fs = be_.read(be_.data(fire_));
         fill_residuals(fs, res);
@@ -137,6 +145,10 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         res.steps_per_second = res.wall_seconds > 0 ? double(fs.step - step0) / res.wall_seconds : 0;
         return res;
     }
+
+    // From an on_check: end the minimisation after this check window with `s` and `why` (a
+    // caller's own stopping rule, e.g. protocol/pressure_target.hpp's early verdict).
+    void end_after_this_check(Status s, std::string why) { caller_end_.emplace(s, std::move(why)); }
 
     // The stopping rules, applied once per check window; true when the run ends (res filled).
     bool check_stop(FireState<Real> const& fs, MinimizeResult& res)
@@ -383,6 +395,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     DVec<FireState<Real>> fire_, saved_fire_;
     DVec<StepSums<Real>> sums_;
     DVec<kernels::ContactTally<Real>> tally_;
+    std::optional<std::pair<Status, std::string>> caller_end_; // end_after_this_check
 };
 
 } // namespace scpack::minimize

@@ -1,0 +1,441 @@
+#pragma once
+// A packing at a target pressure (docs/pressure_target.md): change the volume affinely and
+// isotropically, minimise at fixed box, and repeat until the minimum's pressure p is within
+// rel_tol of the target. The result is a minimum at fixed box like any jam, so every
+// observable and modulus is defined as for a fixed-phi packing. A descending list of targets
+// (a pressure ladder) is the same search run once per rung, each from the rung before.
+//
+//   PressureTarget<M> search(m, params);    // m: a Minimizer holding the start packing
+//   for (double p : {1e-3, 1e-4, 1e-5})
+//       TargetResult r = search.reach(p);   // m now holds the packing at p
+//
+// The search, per target: every trial starts from `hi`, the minimum with p above the target
+// nearest to it, scaled to the trial's phi (Minimizer::compress, dV/V exact). Near jamming the
+// harmonic contact law gives p linear in phi - phi_J, so the next phi is the linear
+// interpolation of p between the bracketing minima `hi` and `lo`, or, while `lo` has p = 0
+// (unjammed), the linear extrapolation through the two nearest minima above the target,
+// clamped inside the bracket. With `hi` alone it is the step that the affine bulk modulus of
+// `hi` predicts, d ln phi = (p_hi - target) / K_aff (affine_bulk_modulus below): the relaxed
+// modulus is smaller, so this step ends above the target and gives the second point of the
+// line. No step is larger than max_ln_phi_step in ln phi; a prediction outside the bracket is
+// replaced by its geometric midpoint. A trial below jamming need not run to the
+// energy floor: FIRE lowers E, and a minimum at the target has E >= c_hi target^2 where
+// c = E / p^2 of `hi` (c grows towards jamming as contacts are lost), so once E falls below
+// below_energy_factor c_hi target^2 the trial ends as "below" (its p cannot reach the target).
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scpack/core/error.hpp"
+#include "scpack/minimize/status.hpp"
+#include "scpack/observables/contact_stats.hpp"
+
+namespace scpack::protocol
+{
+
+struct PressureTargetParams
+{
+    double rel_tol = 0.02;          // |p - target| <= rel_tol target ends the search (in (0, 0.5])
+    int max_trials = 40;            // minimisations per target before it is given up (>= 1)
+    double max_ln_phi_step = 0.05;  // the largest change of ln phi in one trial (in (0, 0.5])
+    double below_energy_factor = 0.1; // the early "below" verdict (header comment), in (0, 1)
+    double phi_min = 1e-3;          // no trial below this volume fraction (> 0)
+    long long max_steps_per_trial = 2000000; // FIRE step cap of each minimisation (>= 1)
+
+    void validate() const
+    {
+        SCPACK_REQUIRE(rel_tol > 0 && rel_tol <= 0.5, "PressureTarget: rel_tol must be in (0, 0.5]");
+        SCPACK_REQUIRE(max_trials >= 1, "PressureTarget: max_trials must be >= 1");
+        SCPACK_REQUIRE(max_ln_phi_step > 0 && max_ln_phi_step <= 0.5,
+                       "PressureTarget: max_ln_phi_step must be in (0, 0.5]");
+        SCPACK_REQUIRE(below_energy_factor > 0 && below_energy_factor < 1,
+                       "PressureTarget: below_energy_factor must be in (0, 1)");
+        SCPACK_REQUIRE(phi_min > 0, "PressureTarget: phi_min must be > 0");
+        SCPACK_REQUIRE(max_steps_per_trial >= 1, "PressureTarget: max_steps_per_trial must be >= 1");
+    }
+};
+
+// What one trial minimisation found.
+enum class TrialVerdict
+{
+    reached,     // converged with p within the tolerance
+    above,       // converged, p above the target
+    below,       // converged, p below the target (jammed)
+    unjammed,    // the minimiser's energy floor: no contacts left to speak of
+    below_early, // E fell below what a minimum at the target has (header comment)
+    unconverged, // step cap or stall: p is not that of a minimum
+};
+
+inline char const* to_string(TrialVerdict v)
+{
+    switch (v)
+    {
+    case TrialVerdict::reached: return "reached";
+    case TrialVerdict::above: return "above";
+    case TrialVerdict::below: return "below";
+    case TrialVerdict::unjammed: return "unjammed";
+    case TrialVerdict::below_early: return "below_early";
+    case TrialVerdict::unconverged: return "unconverged";
+    }
+    return "unknown";
+}
+
+struct Trial
+{
+    double phi = 0, p = 0, energy = 0, z = 0, dz = 0;
+    double k_affine = 0; // affine bulk modulus dp/d(ln phi) of the minimum (0 unless converged)
+    long long steps = 0; // FIRE steps of this trial's minimisation
+    minimize::Status status = minimize::Status::not_converged;
+    TrialVerdict verdict = TrialVerdict::unconverged;
+};
+
+// dp / d(ln phi) of a packing under an affine isotropic compression at fixed orientations,
+// from its contacts (harmonic law, stiffness k_n): a contact's overlap grows by
+// (R.n) d(ln phi) / 3, its force by k_n times that, and with the volume's own factor
+//     K_aff = sum_c k_n (R_c . n_c)^2 / (9 V) + 2 p / 3.
+// Left out: the turn of each normal n_c, a term of relative size overlap / diameter (0.4 % at
+// p = 1e-2, alpha 4; tests/test_pressure_target.cpp), which does not matter for a step
+// prediction. The relaxed modulus is smaller (relaxation only lowers the curvature).
+template <class Contacts> double affine_bulk_modulus(Contacts const& contacts, double volume, double p, double k_n)
+{
+    double s = 0;
+    for (auto const& c : contacts)
+    {
+        double const rn = double(c.com_sep.x * c.normal.x + c.com_sep.y * c.normal.y + c.com_sep.z * c.normal.z);
+        s += rn * rn;
+    }
+    return k_n * s / (9 * volume) + 2 * p / 3;
+}
+
+struct TargetResult
+{
+    double target = 0;
+    bool reached = false;
+    std::string message;
+    std::vector<Trial> trials;          // in order; the last is the packing the minimiser holds
+    minimize::MinimizeResult last;      // the last trial's minimisation
+    long long steps = 0;                // FIRE steps of all trials
+    double wall_seconds = 0;
+};
+
+template <class M> class PressureTarget
+{
+  public:
+    // `on_check` runs after every check window of every minimisation (the caller's signal
+    // handling; it must not change the state).
+    PressureTarget(M& m, PressureTargetParams params, std::function<void(M&)> on_check = {})
+        : m_(m), prm_(params), on_check_(std::move(on_check))
+    {
+        prm_.validate();
+    }
+
+    // Search for `target`; the minimiser ends holding the last trial's packing (the one at the
+    // target when reached). The first call minimises the state held first (trial 0, at the
+    // start's phi). Throws scpack::Error for a target that is not finite and > 0.
+    TargetResult reach(double target)
+    {
+        SCPACK_REQUIRE(std::isfinite(target) && target > 0, "PressureTarget: the target must be finite and > 0");
+        auto const t0 = std::chrono::steady_clock::now();
+        TargetResult res;
+        res.target = target;
+        target_ = target;
+        long long const steps0 = m_.fire_state().step;
+        if (!started_)
+        {
+            started_ = true;
+            res.trials.push_back(minimise_here(0.0, -1));
+        }
+        else if (Minimum const* held = nearest_minimum(); held && held->has_state && within(held->trial.p))
+        {
+            restore(*held); // a minimum already at this target (a repeated or close rung)
+            res.trials.push_back(held->trial);
+            res.trials.back().steps = 0;
+            res.trials.back().verdict = TrialVerdict::reached;
+        }
+        while (res.trials.empty() || res.trials.back().verdict != TrialVerdict::reached)
+        {
+            if (!res.trials.empty() && res.trials.back().verdict == TrialVerdict::unconverged)
+            {
+                std::ostringstream os;
+                os << "the trial at phi " << res.trials.back().phi << " ended " << minimize::to_string(last_.status)
+                   << " (" << last_.message << ")";
+                res.message = os.str();
+                break;
+            }
+            if (int(res.trials.size()) >= prm_.max_trials)
+            {
+                res.message = "no minimum within the tolerance after " + std::to_string(prm_.max_trials) + " trials";
+                break;
+            }
+            std::optional<double> const phi = next_phi(res.message);
+            if (!phi)
+                break;
+            try
+            {
+                res.trials.push_back(trial_at(*phi));
+            }
+            catch (Error const& e)
+            {
+                // the box cannot take that phi (the minimum image, for a small N): hold the base again
+                Minimum const* b = base();
+                if (b)
+                    restore(*b);
+                std::ostringstream os;
+                os << "no trial at phi " << *phi << ": " << e.what();
+                res.message = os.str();
+                if (res.trials.empty() && b) // the record of the packing held (no trial ran)
+                {
+                    res.trials.push_back(b->trial);
+                    res.trials.back().steps = 0;
+                    res.trials.back().verdict = judge(b->trial);
+                }
+                break;
+            }
+        }
+        res.reached = !res.trials.empty() && res.trials.back().verdict == TrialVerdict::reached;
+        if (res.reached)
+            res.message = "p within the tolerance of the target";
+        res.last = last_;
+        res.steps = m_.fire_state().step - steps0;
+        res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return res;
+    }
+
+  private:
+    // A converged trial. Its state (for restore) is kept only while it may be a trial's base
+    // (prune): a ladder of many trials at N = 1e6 must not hold a packing per trial.
+    struct Minimum
+    {
+        Trial trial;
+        int id = 0, base = -1; // this minimum's number; that of the minimum its trial started from
+        bool has_state = false;
+        decltype(std::declval<M&>().packing()) packing{};
+        decltype(std::declval<M&>().resume_state()) state{};
+    };
+    // A phi where the minimum's p is known to be below `p_bound` (0: unjammed).
+    struct Below
+    {
+        double phi = 0, p_bound = 0;
+        int base = -1; // the minimum the trial started from
+    };
+
+    bool within(double p) const { return std::abs(p - target_) <= prm_.rel_tol * target_; }
+
+    TrialVerdict judge(Trial const& t) const
+    {
+        if (t.status == minimize::Status::unjammed)
+            return TrialVerdict::unjammed;
+        if (t.status != minimize::Status::converged)
+            return TrialVerdict::unconverged;
+        if (within(t.p))
+            return TrialVerdict::reached;
+        return t.p > target_ ? TrialVerdict::above : TrialVerdict::below;
+    }
+
+    // Minimise the state held now (fresh FIRE state, the trial's step cap), judge the result
+    // and remember it. `early_energy` > 0 ends the minimisation as below_early once E < it.
+    Trial minimise_here(double early_energy, int base_id)
+    {
+        m_.reset_fire();
+        long long const before = m_.fire_state().step;
+        m_.set_max_steps(before + prm_.max_steps_per_trial);
+        bool early = false;
+        auto check = [&](M& mm) {
+            if (on_check_)
+                on_check_(mm);
+            if (early_energy > 0 && double(mm.fire_state().energy) < early_energy)
+            {
+                early = true;
+                mm.end_after_this_check(minimize::Status::not_converged,
+                                        "E fell below what a minimum at the target pressure has");
+            }
+        };
+        last_ = m_.minimize({}, check);
+        auto const packing = m_.packing();
+        auto const contacts = m_.contacts();
+        double const k_n = double(m_.params().contact.k_n);
+        auto const o = observables::compute_observables(packing, contacts, k_n);
+        Trial t;
+        t.phi = o.phi, t.p = o.p, t.energy = o.energy, t.z = o.z, t.dz = o.dz;
+        if (last_.status == minimize::Status::converged)
+            t.k_affine = affine_bulk_modulus(contacts, double(packing.box.volume()), o.p, k_n);
+        t.steps = last_.steps - before;
+        t.status = last_.status;
+        t.verdict = early ? TrialVerdict::below_early : judge(t);
+        if (t.status == minimize::Status::converged && t.p > 0)
+            minima_.push_back({t, next_id_++, base_id, true, packing, m_.resume_state()});
+        else if (t.verdict == TrialVerdict::unjammed || t.verdict == TrialVerdict::below_early)
+            belows_.push_back({t.phi, t.verdict == TrialVerdict::unjammed ? 0.0 : target_, base_id});
+        return t;
+    }
+
+    void restore(Minimum const& x) { m_.restore(x.packing, x.state); }
+
+    // The minimum whose p is nearest the target from above (the base of every trial).
+    Minimum const* hi() const
+    {
+        Minimum const* h = nullptr;
+        for (auto const& x : minima_)
+            if (x.trial.p > target_ && (!h || x.trial.p < h->trial.p))
+                h = &x;
+        return h;
+    }
+    Minimum const* nearest_minimum() const
+    {
+        Minimum const* b = nullptr;
+        for (auto const& x : minima_)
+            if (!b || std::abs(std::log(x.trial.p / target_)) < std::abs(std::log(b->trial.p / target_)))
+                b = &x;
+        return b;
+    }
+
+    // A trial at `phi`, from hi() (else from the densest minimum, else the state held), scaled
+    // affinely there.
+    Trial trial_at(double phi)
+    {
+        Minimum const* base = this->base();
+        double phi_now = m_.packing().volume_fraction();
+        if (base)
+            restore(*base), phi_now = base->trial.phi;
+        m_.compress(typename M::Scalar(1.0 - phi_now / phi)); // dV/V = phi_now / phi - 1
+        double early = 0;
+        if (Minimum const* h = hi())
+            early = prm_.below_energy_factor * (h->trial.energy / (h->trial.p * h->trial.p)) * target_ * target_;
+        Trial t = minimise_here(early, base ? base->id : -1);
+        prune();
+        return t;
+    }
+
+    // The state a trial starts from: the stateful minimum with p above the target nearest to
+    // it, else the densest stateful minimum.
+    Minimum const* base() const
+    {
+        Minimum const* b = nullptr;
+        for (auto const& x : minima_)
+            if (x.has_state && x.trial.p > target_ && (!b || x.trial.p < b->trial.p))
+                b = &x;
+        if (!b)
+            for (auto const& x : minima_)
+                if (x.has_state && (!b || x.trial.phi > b->trial.phi))
+                    b = &x;
+        return b;
+    }
+
+    // Keep the states of the next base and of the newest minimum (the rung just reached, or the
+    // packing the minimiser holds): with descending targets no other can be a base again
+    // before a newer minimum replaces it.
+    void prune()
+    {
+        Minimum const* keep = base();
+        for (std::size_t k = 0; k + 1 < minima_.size(); ++k)
+            if (&minima_[k] != keep && minima_[k].has_state)
+            {
+                minima_[k].has_state = false;
+                minima_[k].packing = {};
+                minima_[k].state = {};
+            }
+    }
+
+    // Whether a result below the target, from a trial that started at minimum `base`, bounds
+    // the search from `h`: only when it started there. Near jamming the minimum depends on the
+    // path: a large decompression from an earlier, denser base can fall into a collapsed state
+    // at a phi where the branch followed from `h` is still above the target (measured: p 3e-6
+    // against 3.8e-4 at the same phi, alpha 4, N 256), so such a bound would close the bracket
+    // on the wrong side.
+    static bool below_of(int base, Minimum const* h) { return !h || base == h->id; }
+
+    // The next trial's phi (header comment), or none with `why` when the search must stop.
+    std::optional<double> next_phi(std::string& why) const
+    {
+        double const step = prm_.max_ln_phi_step;
+        Minimum const* h = hi();
+        // lo: the densest state known to be below the target (p = 0 unless a minimum)
+        struct Point
+        {
+            double phi = 0, p = 0;
+        };
+        std::optional<Point> lo;
+        for (auto const& x : minima_)
+            if (x.trial.p < target_ && below_of(x.base, h) && (!h || x.trial.phi < h->trial.phi) &&
+                (!lo || x.trial.phi > lo->phi))
+                lo = Point{x.trial.phi, x.trial.p};
+        for (auto const& b : belows_)
+            if (b.p_bound <= target_ && below_of(b.base, h) && (!h || b.phi < h->trial.phi) && (!lo || b.phi > lo->phi))
+                lo = Point{b.phi, 0.0};
+        std::optional<double> phi;
+        if (!h)
+        {
+            // nothing above the target yet: compress from the densest state known
+            double base = lo ? lo->phi : m_.packing().volume_fraction();
+            for (auto const& x : minima_)
+                base = std::max(base, x.trial.phi);
+            phi = base * std::exp(step);
+        }
+        else
+        {
+            double const hp = h->trial.phi;
+            if (lo && lo->p > 0)
+                phi = lo->phi + (target_ - lo->p) / (h->trial.p - lo->p) * (hp - lo->phi);
+            else
+            {
+                // the minimum above hi nearest to it: with hi, a line p(phi) to extrapolate
+                Minimum const* second = nullptr;
+                for (auto const& x : minima_)
+                    if (x.trial.p > h->trial.p && x.trial.phi != hp && (!second || x.trial.p < second->trial.p))
+                        second = &x;
+                if (second)
+                {
+                    double const slope = (second->trial.p - h->trial.p) / (second->trial.phi - hp);
+                    if (slope > 0)
+                        phi = hp - (h->trial.p - target_) / slope;
+                }
+                else if (h->trial.k_affine > 0)
+                    phi = hp * std::exp(-(h->trial.p - target_) / h->trial.k_affine);
+            }
+            double const floor_phi = hp * std::exp(-step);
+            if (lo)
+            {
+                double const l = lo->phi, w = hp - l;
+                if (!(w > 1e-12 * hp))
+                {
+                    std::ostringstream os;
+                    os << "the bracket [" << l << ", " << hp << "] in phi closed without a minimum within the tolerance";
+                    why = os.str();
+                    return std::nullopt;
+                }
+                if (!phi || !(*phi > l + 0.02 * w && *phi < hp - 0.02 * w))
+                    phi = std::sqrt(l * hp); // geometric bisection
+            }
+            else if (!phi || !(*phi < hp))
+                phi = floor_phi;
+            phi = std::max(*phi, floor_phi);
+        }
+        if (*phi < prm_.phi_min)
+        {
+            std::ostringstream os;
+            os << "the next trial's phi " << *phi << " is below the limit phi_min = " << prm_.phi_min;
+            why = os.str();
+            return std::nullopt;
+        }
+        return phi;
+    }
+
+    M& m_;
+    PressureTargetParams prm_;
+    std::function<void(M&)> on_check_;
+    bool started_ = false;
+    double target_ = 0;
+    std::vector<Minimum> minima_; // every converged trial with p > 0, with its state
+    std::vector<Below> belows_;   // every trial that unjammed or ended below early
+    int next_id_ = 0;
+    minimize::MinimizeResult last_{};
+};
+
+} // namespace scpack::protocol
