@@ -173,3 +173,51 @@ TEST_CASE("collapse: refused without overlap, with one alpha, or with a non-posi
     CHECK(!f.ok);
     CHECK(f.reason.find("positive") != std::string::npos);
 }
+
+TEST_CASE("collapse: at fixed a and b the measure is the brute-force one, nothing fitted", "[collapse]")
+{
+    // planted at a = b = 3 with noise; measured at the paper's exponents and at wrong ones
+    auto const pts = planted(3, 3, 0.05, 11);
+    for (auto [a, b] : {std::pair{3.0, 3.0}, std::pair{2.5, 2.0}})
+    {
+        CollapseOptions o;
+        o.bootstrap = 0;
+        o.fixed_a = a, o.fixed_b = b;
+        CollapseFit const f = fit_collapse(pts, o);
+        REQUIRE(f.ok);
+        CHECK(f.a == a);
+        CHECK(f.b == b);
+        long long terms = 0;
+        double const S = measure_brute(pts, a, b, terms);
+        CHECK(f.terms == terms);
+        CHECK(f.measure == Approx(S).epsilon(1e-12));
+    }
+    // the planted exponents collapse better than wrong ones
+    CollapseOptions o;
+    o.bootstrap = 0;
+    o.fixed_a = 3.0, o.fixed_b = 3.0;
+    double const right = fit_collapse(pts, o).measure;
+    o.fixed_a = 2.5, o.fixed_b = 2.0;
+    CHECK(fit_collapse(pts, o).measure > 10 * right);
+}
+
+TEST_CASE("collapse: groups that barely overlap are refused with the reason", "[collapse]")
+{
+    // at a = 0: alpha 10 and 20 overlap by 3 and 2 points, alpha 40 reaches into the others'
+    // x ranges with one point only
+    std::vector<CollapsePoint> touching = {{10, 1, 1},     {10, 2, 2},     {10, 3, 3},   {10, 4, 4},
+                                           {10, 5, 5},     {10, 6, 6},     {20, 3.5, 3.5}, {20, 4.5, 4.5},
+                                           {20, 10, 10},   {20, 20, 20},   {40, 5.5, 5.5}, {40, 50, 50},
+                                           {40, 60, 60},   {40, 70, 70}};
+    CollapseOptions o;
+    o.bootstrap = 0;
+    o.fixed_a = 0.0;
+    o.min_overlap_fraction = 0.1;
+    CollapseFit f = fit_collapse(touching, o);
+    CHECK(!f.ok);
+    CHECK(f.reason.find("barely overlap") != std::string::npos);
+    CHECK(f.reason.find("alpha 40 has 1 point") != std::string::npos);
+    o.min_group_overlap = 1; // what the fit accepted before
+    f = fit_collapse(touching, o);
+    CHECK(f.ok);
+}

@@ -1,5 +1,6 @@
 #include "collapses.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -15,7 +16,7 @@ using scpack::analysis::CollapsePoint;
 using Quantity = std::function<std::optional<double>(PackingStats const&)>;
 
 Collapse collapse(std::vector<PackingStats> const& ps, std::string name, std::string quantity, Quantity const& y,
-                  CollapseOptions const& options)
+                  CollapseOptions const& options, double paper_a, double paper_b)
 {
     Collapse c;
     c.name = std::move(name), c.quantity = std::move(quantity);
@@ -35,6 +36,19 @@ Collapse collapse(std::vector<PackingStats> const& ps, std::string name, std::st
             pts.push_back({s.alpha, s.dz, *v}), c.paths.push_back(s.path);
     }
     c.fit = scpack::analysis::fit_collapse(pts, options);
+    CollapseOptions at_paper = options;
+    at_paper.fixed_a = paper_a, at_paper.fixed_b = paper_b, at_paper.bootstrap = 0;
+    c.paper_a = paper_a, c.paper_b = paper_b;
+    c.paper = scpack::analysis::fit_collapse(pts, at_paper);
+    for (auto const& q : pts)
+    {
+        auto it = std::find_if(c.dz_ranges.begin(), c.dz_ranges.end(), [&](DzRange const& r) { return r.alpha == q.alpha; });
+        if (it == c.dz_ranges.end())
+            c.dz_ranges.push_back({q.alpha, q.x, q.x, 1});
+        else
+            it->dz_min = std::min(it->dz_min, q.x), it->dz_max = std::max(it->dz_max, q.x), ++it->packings;
+    }
+    std::sort(c.dz_ranges.begin(), c.dz_ranges.end(), [](DzRange const& a, DzRange const& b) { return a.alpha < b.alpha; });
     return c;
 }
 
@@ -53,9 +67,9 @@ std::vector<Collapse> fit_collapses(std::vector<PackingStats> const& ps)
     CollapseOptions free_a;
     CollapseOptions no_a = free_a;
     no_a.fixed_a = 0.0;
-    return {collapse(ps, "overlap", "mean_sq_overlap", [](PackingStats const& s) { return std::optional(s.mean_sq_overlap); }, free_a),
-            collapse(ps, "K_hat_s", "K_hat_s", side_bulk, free_a),
-            collapse(ps, "mu_alpha2", "mu", shear_modulus, no_a)};
+    return {collapse(ps, "overlap", "mean_sq_overlap", [](PackingStats const& s) { return std::optional(s.mean_sq_overlap); }, free_a, 3, 3),
+            collapse(ps, "K_hat_s", "K_hat_s", side_bulk, free_a, 3, 0.9),
+            collapse(ps, "mu_alpha2", "mu", shear_modulus, no_a, 0, 2)};
 }
 
 } // namespace scanalyze

@@ -151,6 +151,22 @@ json collapse(Collapse const& c)
               {"excluded", c.excluded}};
     if (!f.ok)
         j["reason"] = f.reason;
+    auto const& q = c.paper;
+    j["at_paper_exponents"] = {{"a", c.paper_a},
+                               {"b", c.paper_b},
+                               {"ok", q.ok},
+                               {"measure", q.ok ? num(q.measure) : json(nullptr)},
+                               {"rms_log_residual", q.ok ? num(std::sqrt(q.measure)) : json(nullptr)},
+                               {"terms", q.terms},
+                               {"overlapping_points", q.overlapping_points}};
+    if (!q.ok)
+        j["at_paper_exponents"]["reason"] = q.reason;
+    j["rms_log_residual"] = f.ok ? num(std::sqrt(f.measure)) : json(nullptr);
+    json ranges = json::array();
+    for (auto const& r : c.dz_ranges)
+        ranges.push_back({{"alpha", r.alpha}, {"dz_min", r.dz_min}, {"dz_max", r.dz_max}, {"packings", r.packings}});
+    j["dz_range"] = ranges;
+    j["search"]["min_group_overlap"] = o.min_group_overlap;
     return j;
 }
 

@@ -64,13 +64,26 @@ void print_summary(std::ostream& out, Analysis const& a, std::string const& outp
         auto const& f = c.fit;
         out << "collapse " << c.name << " (alpha^b " << c.quantity << " vs dz alpha^a): ";
         if (!f.ok)
-        {
             out << "none (" << f.reason << ")\n";
+        else
+            out << "a = " << (c.a_fixed ? fmt("%.4g", f.a) + " (fixed)" : pm(f.a, f.a_err.value_or(NAN))) << ", b = "
+                << pm(f.b, f.b_err.value_or(NAN)) << "  (" << f.points << " packings, " << f.groups
+                << " alphas, rms log residual " << fmt("%.3g", std::sqrt(f.measure)) << " over " << f.overlapping_points
+                << " overlapping points" << (f.a_at_edge ? ", a AT THE EDGE of the search range" : "") << ")\n";
+        if (c.dz_ranges.empty())
             continue;
-        }
-        out << "a = " << (c.a_fixed ? fmt("%.4g", f.a) + " (fixed)" : pm(f.a, f.a_err.value_or(NAN))) << ", b = "
-            << pm(f.b, f.b_err.value_or(NAN)) << "  (" << f.points << " packings, " << f.groups << " alphas, measure "
-            << fmt("%.3g", f.measure) << (f.a_at_edge ? ", a AT THE EDGE of the search range" : "") << ")\n";
+        auto const& q = c.paper;
+        out << "  at the paper's a = " << fmt("%.3g", c.paper_a) << ", b = " << fmt("%.3g", c.paper_b) << ": ";
+        if (q.ok)
+            out << "rms log residual " << fmt("%.3g", std::sqrt(q.measure)) << " over " << q.overlapping_points
+                << " overlapping points\n";
+        else
+            out << "none (" << q.reason << ")\n";
+        out << "  dz range per alpha:";
+        for (auto const& r : c.dz_ranges)
+            out << " " << fmt("%.4g", r.alpha) << ": " << fmt("%.3g", r.dz_min) << "-" << fmt("%.3g", r.dz_max) << " ("
+                << r.packings << ")";
+        out << "\n";
     }
     out << "written: " << output_path << "\n";
 }

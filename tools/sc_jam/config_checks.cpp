@@ -66,6 +66,7 @@ void validate_settings(Settings const& s)
     // sqrt(epsilon): below it the minimiser cannot resolve a residual (it refuses it too)
     if (!(pr.residual_tol >= 1.5e-8 && pr.residual_tol <= 1e-2))
         fail("protocol.residual_tol", pr.residual_tol, "must be in [1.5e-8, 1e-2]");
+    if (!(pr.dgamma_rel >= 0 && pr.dgamma_rel < 1)) fail("protocol.dgamma_rel", pr.dgamma_rel, "must be in [0, 1)");
     if (pr.max_steps_per_step < 1) fail("protocol.max_steps_per_step", pr.max_steps_per_step, "must be >= 1");
     auto const& ps = s.pressure.search;
     if (!(ps.rel_tol > 0 && ps.rel_tol <= 0.5)) fail("pressure.rel_tol", ps.rel_tol, "must be in (0, 0.5]");

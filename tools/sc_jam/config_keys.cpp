@@ -313,6 +313,11 @@ std::vector<Key> const& keys()
              "(times the mean half-length); the stress error must stay well below K dgamma (docs/moduli.md), in "
              "[1.5e-8, 1e-2]",
              protocol.residual_tol),
+        REAL("protocol", "dgamma_rel",
+             "> 0: the strain per step follows the packing, min(protocol.dgamma, this times p / K_aff) with K_aff "
+             "the affine bulk modulus, so the stress step stays the same fraction of p towards jamming; 0: "
+             "protocol.dgamma everywhere (>= 0)",
+             protocol.dgamma_rel),
         Key{"protocol", "both_signs", Type::boolean, json(),
             "also strain by -dgamma from the same start and fit both branches (the central estimate)",
             [](Settings& s, json const& v) { s.protocol.both_signs = v.get<bool>(); },

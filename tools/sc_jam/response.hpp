@@ -17,6 +17,10 @@ struct ProtocolSettings
     std::vector<scpack::box::Deformation> run; // empty: jam only
     int steps = 8;
     double dgamma = 1e-5;
+    // > 0: the strain per step follows the packing, dgamma = min(protocol.dgamma,
+    // dgamma_rel p / K_aff) (K_aff: protocol/pressure_target.hpp's affine bulk modulus), so the
+    // stress step K dgamma stays the same fraction of p towards jamming (docs/moduli.md)
+    double dgamma_rel = 0;
     double residual_tol = 1e-6; // of each response step's minimisation (docs/moduli.md)
     bool both_signs = false;
     long long max_steps_per_step = 100000;

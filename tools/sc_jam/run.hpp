@@ -11,6 +11,7 @@
 // for bit, so a killed-and-resumed run follows the uninterrupted trajectory exactly. The same
 // point answers SIGINT/SIGTERM (settings.hpp, interrupt_signal): a checkpoint, then Interrupted.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <utility>
@@ -182,6 +183,15 @@ Response respond_policy(Backend backend, Settings const& s,
     scpack::protocol::ResponseParams rp;
     rp.steps = s.protocol.steps;
     rp.dgamma = s.protocol.dgamma;
+    if (s.protocol.dgamma_rel > 0)
+    {
+        auto const contacts = m.contacts();
+        double const k_n = double(params.contact.k_n);
+        double const p0 = scpack::observables::compute_observables(m.packing(), contacts, k_n).p;
+        double const k_aff = scpack::protocol::affine_bulk_modulus(contacts, double(m.box().volume()), p0, k_n);
+        if (p0 > 0 && k_aff > 0)
+            rp.dgamma = std::min(rp.dgamma, s.protocol.dgamma_rel * p0 / k_aff);
+    }
     rp.both_signs = s.protocol.both_signs;
     rp.max_steps_per_step = s.protocol.max_steps_per_step;
     scpack::protocol::QuasistaticResponse<M> q(m, rp);

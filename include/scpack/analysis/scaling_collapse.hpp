@@ -16,8 +16,10 @@
 // is searched: a grid over [a_min, a_max], then golden-section refinement around the best node.
 //
 // A collapse needs overlap: at a given a, at least `min_overlap_fraction` of the points must lie
-// inside another group's range, and at least 3 terms must exist; otherwise S is undefined
-// there (pushing the curves apart cannot make a "perfect" collapse). An optimum on the edge of
+// inside another group's range, every group must have at least `min_group_overlap` points
+// inside another's (a group that only touches the others cannot be said to collapse with
+// them), and at least 3 terms must exist; otherwise S is undefined there (pushing the curves
+// apart cannot make a "perfect" collapse). An optimum on the edge of
 // the search range is flagged (the range, not the data, decided it).
 
 #include <algorithm>
@@ -26,6 +28,7 @@
 #include <limits>
 #include <optional>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -41,7 +44,9 @@ struct CollapseOptions
 {
     double a_min = -2, a_max = 8, a_step = 0.01; // the search range for a
     std::optional<double> fixed_a;               // set: a is not searched (only b is fitted)
+    std::optional<double> fixed_b;               // set (with fixed_a): the measure at (a, b), nothing fitted
     double min_overlap_fraction = 0.25;          // of the points, inside another group's X range
+    int min_group_overlap = 2;                   // of each group's points, inside another group's X range
     int bootstrap = 400;                         // resamples (0: no errors)
     std::uint64_t seed = 1;                      // of the bootstrap (deterministic)
 };
@@ -92,12 +97,17 @@ struct CollapseSums
     double s0 = 0, s1 = 0, s2 = 0, direct = 0;
     long long n = 0;
     int overlapping = 0;
+    int least_group_overlap = 0; // the fewest overlapping points of any group
+    std::size_t least_group = 0; // that group
 };
 
 inline CollapseSums collapse_sums(std::vector<CollapseGroup> const& g, double a, double b = 0)
 {
     CollapseSums s;
+    s.least_group_overlap = std::numeric_limits<int>::max();
     for (std::size_t j = 0; j < g.size(); ++j)
+    {
+        int const before = s.overlapping;
         for (std::size_t i = 0; i < g[j].lx.size(); ++i)
         {
             bool overlaps = false;
@@ -122,6 +132,9 @@ inline CollapseSums collapse_sums(std::vector<CollapseGroup> const& g, double a,
             }
             s.overlapping += overlaps;
         }
+        if (s.overlapping - before < s.least_group_overlap)
+            s.least_group_overlap = s.overlapping - before, s.least_group = j;
+    }
     return s;
 }
 
@@ -133,12 +146,28 @@ struct AtA
     int overlapping = 0;
 };
 
-inline std::optional<AtA> best_b(std::vector<CollapseGroup> const& g, double a, int points, double min_frac)
+// `barely` (if given) is set when the overall overlap sufficed but a group had too few points
+// inside the others' ranges: the group's alpha and its count.
+struct BarelyOverlapping
+{
+    bool seen = false;
+    double alpha = 0;
+    int points = 0;
+};
+
+inline std::optional<AtA> best_b(std::vector<CollapseGroup> const& g, double a, int points, CollapseOptions const& o,
+                                 BarelyOverlapping* barely = nullptr)
 {
     CollapseSums const s = collapse_sums(g, a);
-    if (s.n < 3 || s.s2 <= 0 || double(s.overlapping) < min_frac * double(points))
+    if (s.n < 3 || s.s2 <= 0 || double(s.overlapping) < o.min_overlap_fraction * double(points))
         return std::nullopt;
-    double const b = -s.s1 / s.s2;
+    if (s.least_group_overlap < o.min_group_overlap)
+    {
+        if (barely && (!barely->seen || s.least_group_overlap > barely->points))
+            *barely = {true, std::exp(g[s.least_group].ln_alpha), s.least_group_overlap};
+        return std::nullopt;
+    }
+    double const b = o.fixed_b ? *o.fixed_b : -s.s1 / s.s2;
     double const S = std::max(0.0, (s.s0 + 2 * b * s.s1 + b * b * s.s2) / double(s.n));
     return AtA{b, S, s.n, s.overlapping};
 }
@@ -148,7 +177,18 @@ inline CollapseFit minimise_collapse(std::vector<CollapseGroup> const& g, int po
 {
     CollapseFit f;
     f.points = points, f.groups = int(g.size());
-    auto eval = [&](double a) { return best_b(g, a, points, o.min_overlap_fraction); };
+    BarelyOverlapping barely;
+    auto eval = [&](double a) { return best_b(g, a, points, o, &barely); };
+    auto no_overlap = [&](std::string where) {
+        if (barely.seen)
+        {
+            std::ostringstream os;
+            os << "the groups barely overlap " << where << ": at best, alpha " << barely.alpha << " has " << barely.points
+               << " point(s) inside another group's range (min_group_overlap " << o.min_group_overlap << ")";
+            return os.str();
+        }
+        return "the curves do not overlap " + where;
+    };
     auto done = [&](double a, AtA const& r) {
         f.ok = true, f.a = a, f.b = r.b, f.terms = r.n, f.overlapping_points = r.overlapping;
         f.measure = collapse_sums(g, a, r.b).direct / double(r.n);
@@ -158,7 +198,7 @@ inline CollapseFit minimise_collapse(std::vector<CollapseGroup> const& g, int po
     {
         auto r = eval(*o.fixed_a);
         if (!r)
-            return f.reason = "the curves do not overlap at the fixed a", f;
+            return f.reason = no_overlap(o.fixed_b ? "at the fixed a and b" : "at the fixed a"), f;
         return done(*o.fixed_a, *r);
     }
     int const nodes = int(std::floor((o.a_max - o.a_min) / o.a_step + 1e-9)) + 1;
@@ -168,7 +208,9 @@ inline CollapseFit minimise_collapse(std::vector<CollapseGroup> const& g, int po
         if (auto r = eval(o.a_min + k * o.a_step); r && r->measure < best_S)
             best_S = r->measure, best = k;
     if (best < 0)
-        return f.reason = "the curves overlap nowhere in the search range of a", f;
+        return f.reason = barely.seen ? no_overlap("anywhere in the search range of a")
+                                      : "the curves overlap nowhere in the search range of a",
+               f;
     // golden section on [a_best - step, a_best + step], keeping the grid's best if it stays better
     double lo = o.a_min + (best - 1) * o.a_step, hi = o.a_min + (best + 1) * o.a_step;
     lo = std::max(lo, o.a_min), hi = std::min(hi, o.a_max);
