@@ -32,20 +32,25 @@ def run_seed(args, seed, out):
         "pressure": {"targets": args.ladder},
         "output": {"path": os.path.join(d, "packing.h5")},
         "checkpoint": {"every_steps": 0},
+        "contact": {"near_parallel_rule": args.rule},
     }
     if args.large_fraction is not None:
         cfg["scene"]["large_fraction"] = args.large_fraction
     cpath = os.path.join(d, "config.json")
     json.dump(cfg, open(cpath, "w"), indent=1)
     t0 = time.time()
-    r = subprocess.run([args.sc_jam, cpath, "--json", "--threads", str(args.threads)], capture_output=True, text=True)
+    log = os.path.join(d, "sc_jam.log")  # stderr as it comes: the rung lines, the failure
+    with open(log, "w") as err:
+        r = subprocess.run([args.sc_jam, cpath, "--json", "--threads", str(args.threads)], stdout=subprocess.PIPE,
+                           stderr=err, text=True)
     wall = time.time() - t0
+    stderr = open(log).read().strip()
     if r.returncode not in (0, 3):
-        sys.stderr.write(r.stderr)
+        sys.stderr.write(stderr + "\n")
         raise SystemExit(f"sc_jam failed for seed {seed} (exit {r.returncode})")
     s = json.loads(r.stdout.strip().splitlines()[-1])
     s["exit"] = r.returncode
-    s["stderr"] = r.stderr.strip()
+    s["stderr"] = stderr
     s["process_seconds"] = wall
     for rung in s["rungs"]:
         rung["status"] = None
@@ -71,6 +76,7 @@ def main():
     ap.add_argument("--large-fraction", type=float, default=None)
     ap.add_argument("--min-box-over-length", type=float, default=2.0)
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--rule", default="smooth_theta", help="contact.near_parallel_rule (the campaigns' smooth_theta)")
     ap.add_argument("--sc-jam", default="build/tools/sc_jam/sc_jam")
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
@@ -79,7 +85,7 @@ def main():
     json.dump({"args": vars(args), "runs": runs}, open(os.path.join(args.out, "ladder.json"), "w"), indent=1)
 
     lines = [f"alpha {args.alpha:g}, N {args.n}, seeds {' '.join(map(str, args.seeds))}, ladder {args.ladder}, "
-             f"start phi {args.phi}, {args.threads} OpenMP threads",
+             f"start phi {args.phi}, {args.rule}, {args.threads} OpenMP threads",
              "",
              "| target p | seeds reached | converged | p/target (min-max) | phi (mean) | z (mean) | dz (min-max) "
              "| trials (mean) | steps per rung (mean, max) | s per rung (mean) |",

@@ -72,6 +72,17 @@ def rows(an):
             ours = f"{a}, {b} ({c.get('points', 0)} packings, {c.get('groups', 0)} alphas{edge})"
         else:
             ours = "no collapse: " + str(c.get("reason", "not computed"))
+        if c.get("ok") and c.get("rms_log_residual") is not None:
+            ours += f"; rms log residual {c['rms_log_residual']:.3g} over {c.get('overlapping_points', 0)} overlapping points"
+        q = c.get("at_paper_exponents")
+        if q:
+            at = (f"rms log residual {q['rms_log_residual']:.3g} over {q.get('overlapping_points', 0)} overlapping points"
+                  if q.get("ok") else "undefined: " + str(q.get("reason", "")))
+            ours += f"; at the paper's a = {q['a']:g}, b = {q['b']:g}: {at}"
+        ranges = c.get("dz_range") or []
+        if ranges:
+            ours += "; dz covered: " + ", ".join(
+                f"alpha {r['alpha']:g}: {r['dz_min']:.3g}-{r['dz_max']:.3g} ({r['packings']})" for r in ranges)
         out.append((f"collapse {what}", ours, pv, f"`across_alpha.collapses.{key}`"))
 
     for g in by_alpha:

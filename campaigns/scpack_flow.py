@@ -54,17 +54,28 @@ STATEPOINT_KEYS = (
 # A key only the two_point rule's points have (its parameter, the config's name), so that the
 # ids of the blend campaigns stay as they were
 RULE_KEYS = {"two_point": ("two_point_angle",)}
+# Keys only ladder points have (sc_jam's pressure.targets, and protocol.dgamma_rel): phi is
+# then the start of the ladder, and the job writes one packing per rung (rung_files)
+LADDER_KEYS = ("ladder", "dgamma_rel")
 
 
 def make_statepoint(*, alpha, phi, seed, N, near_parallel_rule="smooth_theta", theta_thres=0.1,
-                    min_box_over_length=3.0, backend="omp", protocol="bulk,shear", two_point_angle=None):
+                    min_box_over_length=3.0, backend="omp", protocol="bulk,shear", two_point_angle=None,
+                    ladder=None, dgamma_rel=None):
     """One state point, with every key (floats rounded so that ids are reproducible).
 
     two_point_angle: the two_point rule's parameter (contact.two_point_angle; sc_jam's default
     when None), a key of two_point points only; other rules refuse it.
+    ladder: sc_jam's pressure.targets ("1e-2:1e-6:2"): the job jams at phi, then walks the
+    ladder, one packing file per rung; dgamma_rel: protocol.dgamma_rel of its protocols.
     """
     rule = str(near_parallel_rule)
     extra = {}
+    if ladder is not None:
+        ladder_targets(ladder)  # refuse a bad ladder here, not in the job
+        extra["ladder"] = str(ladder)
+        if dgamma_rel is not None:
+            extra["dgamma_rel"] = float(dgamma_rel)
     if rule == "two_point":
         extra["two_point_angle"] = float(0.1 if two_point_angle is None else two_point_angle)
     elif two_point_angle is not None:
@@ -103,6 +114,30 @@ def rule_keys(text):
     return {"near_parallel_rule": rule, ("two_point_angle" if rule == "two_point" else "theta_thres"): value}
 
 
+def ladder_targets(text):
+    """The targets of sc_jam's pressure.targets syntax: "1e-4", "1e-2,1e-3" or FROM:TO:PER_DECADE."""
+    from math import floor, log10
+
+    if ":" in text:
+        f, t, per = (float(x) for x in text.split(":"))
+        n = int(floor(log10(f / t) * per + 1e-9))
+        return [f * 10 ** (-k / per) for k in range(n + 1)]
+    v = [float(x) for x in text.split(",")]
+    if any(b >= a for a, b in zip(v, v[1:])) or any(not x > 0 for x in v):
+        raise ValueError(f"ladder {text!r}: targets must be > 0 and descend")
+    return v
+
+
+def rung_files(sp):
+    """The packing files of a job: packing.h5, or for a ladder of R > 1 rungs packing.rungKK.h5."""
+    if "ladder" not in sp:
+        return [PACKING]
+    n = len(ladder_targets(sp["ladder"]))
+    if n == 1:
+        return [PACKING]
+    return [f"{PACKING[:-3]}.rung{k:02d}.h5" for k in range(n)]
+
+
 def box_over_length(alpha, phi, N, d_small=1.0, d_large=1.4, large_fraction=0.5):
     """Box edge over the longest cylinder length alpha * d_large for N rods at phi (sc_jam's rule)."""
     from math import pi
@@ -138,9 +173,9 @@ def sc_jam_config(sp):
         # not_converged (a failed job) instead of holding a worker for an hour (measured:
         # alpha 4, phi 0.67, seed 2, N 1000 ran 1.36 million steps, 55 min, unconverged)
         "run": {"max_steps": max_steps()},
-        "protocol": {"run": sp["protocol"]},
+        "protocol": {"run": sp["protocol"]} | ({"dgamma_rel": sp["dgamma_rel"]} if "dgamma_rel" in sp else {}),
         "output": {"path": PACKING},
-    }
+    } | ({"pressure": {"targets": sp["ladder"]}} if "ladder" in sp else {})
 
 
 def max_steps():
@@ -151,18 +186,28 @@ def sc_jam_binary():
     return os.environ.get("SCPACK_SC_JAM", str(REPO / "build" / "tools" / "sc_jam" / "sc_jam"))
 
 
-def packing_status(job):
-    """The /run status attribute of the job's packing.h5, or None without a readable file."""
-    if not job.isfile(PACKING):
+def file_status(job, name):
+    """The /run status attribute of one of the job's packing files, or None without a readable file."""
+    if not job.isfile(name):
         return None
     try:
         import h5py
 
-        with h5py.File(job.fn(PACKING), "r") as f:
+        with h5py.File(job.fn(name), "r") as f:
             s = f["run"].attrs["status"]
             return s.decode() if isinstance(s, bytes) else str(s)
     except Exception:  # a foreign or broken file: not done
         return None
+
+
+def packing_status(job):
+    """The job's status from its packing files (rung_files): the first rung's status that is not
+    converged (None: a file missing or unreadable), else "converged"."""
+    for name in rung_files(job.statepoint):
+        st = file_status(job, name)
+        if st != "converged":
+            return st
+    return "converged"
 
 
 def converged(job):
@@ -198,8 +243,9 @@ def run_jam(job):
 
     ckpt = job.fn(PACKING + ".ckpt")
     resumed = os.path.exists(ckpt)
-    if not resumed and job.isfile(PACKING):  # a retried job: never read the old file as the new one
-        os.remove(job.fn(PACKING))
+    for name in rung_files(sp) if not resumed else []:
+        if job.isfile(name):  # a retried job: never read an old file as the new one
+            os.remove(job.fn(name))
     cmd = _command(sp, job, resume=resumed)
     job.doc["jam"] = {"status": "running", "started": _now(), "command": cmd, "resumed": resumed}
     t0 = time.monotonic()
@@ -218,16 +264,19 @@ def run_jam(job):
 
     status = packing_status(job)
     message = ""
-    if job.isfile(PACKING):
+    files = [n for n in rung_files(sp) if job.isfile(n)]
+    if files:
         try:
             import h5py
 
-            with h5py.File(job.fn(PACKING), "r") as f:
+            with h5py.File(job.fn(files[-1]), "r") as f:
                 m = f["run"].attrs.get("message", "")
                 message = m.decode() if isinstance(m, bytes) else str(m)
         except Exception as e:
             message = f"unreadable packing: {e}"
-    if rc == 124 and not job.isfile(PACKING):
+    if "ladder" in sp and len(files) < len(rung_files(sp)):
+        message = (_last_line(job.fn(LOG)) or message) + f" ({len(files)} of {len(rung_files(sp))} rungs written)"
+    if rc == 124 and not files:
         status = "timeout"
         message = f"ended after SCPACK_JAM_TIMEOUT = {os.environ.get('SCPACK_JAM_TIMEOUT')} s"
     elif status is None:

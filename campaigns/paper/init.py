@@ -4,7 +4,16 @@
     python init.py --list     # print the state points and the box check, create nothing
     python init.py            # create the jobs (SCPACK_CAMPAIGN_ROOT=DIR: the project in DIR)
     python init.py --alphas 10,20,40 --seeds 1    # only those jobs (a first slice)
+    python init.py --fixed-phi                    # the earlier campaign at 5 fixed phi per alpha
 
+By default a job is a pressure ladder (docs/pressure_target.md): alpha x seed, started at
+PHI_J (1 + 0.35) (above jamming; the search compresses where p is below the first target),
+targets LADDER (two per decade down to 1e-7), one packing per rung, the protocols at every
+rung with protocol.dgamma_rel = 0.01 (docs/moduli.md). No phi_J guess decides how close to
+jamming a packing is: the pressure does. N as below, from the start phi and 10 % above it
+(the room a first compression may need).
+
+The fixed-phi campaign:
 alpha 10, 15, 20, 30, 40; phi from near jamming to far above: phi_J(alpha) * (1 + eps) with
 eps in EPS, phi_J an estimate (PHI_J below: ~4/alpha for long rods, the alpha = 10 value under
 the small campaign's measurement that phi = 0.44 is still dz ~ 1.6 above jamming) to be
@@ -30,6 +39,9 @@ ALPHAS = [10.0, 15.0, 20.0, 30.0, 40.0]
 PHI_J = {10.0: 0.40, 15.0: 0.29, 20.0: 0.225, 30.0: 0.155, 40.0: 0.118}
 EPS = [0.02, 0.05, 0.10, 0.20, 0.35]
 SEEDS = [1, 2, 3, 4]
+LADDER = "1e-3:1e-7:2"
+LADDER_START_EPS = 0.35
+LADDER_DGAMMA_REL = 1e-2
 N_CHOICES = [3072, 4096, 6144]
 RULE = "smooth_theta:0.1"
 
@@ -44,8 +56,18 @@ def choose_n(alpha, phis):
     return n, math.floor(ratio * 20) / 20
 
 
-def statepoints(alphas=ALPHAS, seeds=SEEDS, rule=scpack_flow.rule_keys(RULE)):
+def statepoints(alphas=ALPHAS, seeds=SEEDS, rule=scpack_flow.rule_keys(RULE), fixed_phi=False):
     points = []
+    if not fixed_phi:
+        for alpha in alphas:
+            phi = round(PHI_J[alpha] * (1 + LADDER_START_EPS), 4)
+            n, min_box = choose_n(alpha, [phi, phi * 1.1])
+            for seed in seeds:
+                points.append(scpack_flow.make_statepoint(alpha=alpha, phi=phi, seed=seed, N=n,
+                                                          min_box_over_length=min_box, backend="cuda",
+                                                          protocol="bulk,shear", ladder=LADDER,
+                                                          dgamma_rel=LADDER_DGAMMA_REL, **rule))
+        return points
     for alpha in alphas:
         phis = [round(PHI_J[alpha] * (1 + e), 4) for e in EPS]
         n, min_box = choose_n(alpha, phis)
@@ -61,6 +83,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     scpack_flow.add_rule_argument(ap, RULE)
     ap.add_argument("--list", action="store_true", help="print the state points and create nothing")
+    ap.add_argument("--fixed-phi", action="store_true", help="the earlier campaign at 5 fixed phi per alpha")
     ap.add_argument("--alphas", help="comma-separated subset of " + ",".join(f"{a:g}" for a in ALPHAS))
     ap.add_argument("--seeds", help="comma-separated subset of " + ",".join(map(str, SEEDS)))
     args = ap.parse_args()
@@ -69,7 +92,7 @@ def main():
     bad = [a for a in alphas if a not in ALPHAS] + [s for s in seeds if s not in SEEDS]
     if bad:
         ap.error(f"not in the campaign: {bad} (alphas {ALPHAS}, seeds {SEEDS})")
-    points = statepoints(alphas, seeds, scpack_flow.rule_keys(args.rule))
+    points = statepoints(alphas, seeds, scpack_flow.rule_keys(args.rule), args.fixed_phi)
     if args.list:
         for sp in points:
             r = scpack_flow.box_over_length(sp["alpha"], sp["phi"], sp["N"])

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Create the state points of the small scpack campaign (one signac job each).
 
-    python init.py            # the small campaign: alpha 4, 6, 10; 3 phi each; 2 seeds; N ~ 1000
+    python init.py            # the small campaign on pressure ladders: alpha 4, 6, 10; 2 seeds; N ~ 1000
+    python init.py --fixed-phi   # the earlier campaign: alpha 4, 6, 10; 3 phi each; 2 seeds
     python init.py --tiny     # a CI-sized campaign (alpha 2 and 4, N 256-384, 3 phi, one seed), < 1 min
     python init.py --list     # print the state points, create nothing
 
@@ -46,7 +47,31 @@ TINY = {
 TINY_SEEDS = [1]
 
 
-def statepoints(tiny, rule=scpack_flow.rule_keys(RULE)):
+# Ladders (docs/pressure_target.md): alpha: (N, min_box_over_length, start phi, ladder). No
+# phi_J guess: the start only has to be above jamming (p above the first target, else the
+# search compresses) and inside the box rule; each rung is a packing at a target pressure, two
+# per decade from the first target down to 1e-6. alpha 10's first target is 3e-3: p = 1e-2
+# needs phi ~ 0.52 there, near N = 1100's minimum-image limit.
+LADDER = {
+    4.0: (1000, 3.0, 0.70, "1e-2:1e-6:2"),
+    6.0: (1080, 3.0, 0.62, "1e-2:1e-6:2"),
+    10.0: (1100, 2.2, 0.50, "3e-3:1e-6:2"),
+}
+LADDER_DGAMMA_REL = 1e-2  # protocol.dgamma_rel: the strain step follows p / K_aff (docs/moduli.md)
+
+
+def statepoints(tiny, rule=scpack_flow.rule_keys(RULE), fixed_phi=False):
+    if not tiny and not fixed_phi:
+        points = []
+        for alpha, (N, min_box, phi, ladder) in LADDER.items():
+            assert scpack_flow.box_over_length(alpha, phi, N) >= min_box, (alpha, phi, N)
+            assert scpack_flow.min_image_ok(alpha, phi, N), ("minimum image", alpha, phi, N)
+            for seed in SMALL_SEEDS:
+                points.append(scpack_flow.make_statepoint(alpha=alpha, phi=phi, seed=seed, N=N,
+                                                          min_box_over_length=min_box, backend="omp",
+                                                          protocol="bulk,shear", ladder=ladder,
+                                                          dgamma_rel=LADDER_DGAMMA_REL, **rule))
+        return points
     table, seeds = (TINY, TINY_SEEDS) if tiny else (SMALL, SMALL_SEEDS)
     points = []
     for alpha, (N, min_box, phis) in table.items():
@@ -66,9 +91,10 @@ def main():
     ap.add_argument("--tiny", action="store_true", default=os.environ.get("SCPACK_TINY", "") not in ("", "0"),
                     help="the CI-sized campaign (also SCPACK_TINY=1)")
     scpack_flow.add_rule_argument(ap, RULE)
+    ap.add_argument("--fixed-phi", action="store_true", help="the earlier campaign at fixed phi (3 per alpha)")
     ap.add_argument("--list", action="store_true", help="print the state points and create nothing")
     args = ap.parse_args()
-    points = statepoints(args.tiny, scpack_flow.rule_keys(args.rule))
+    points = statepoints(args.tiny, scpack_flow.rule_keys(args.rule), args.fixed_phi)
     if args.list:
         for sp in points:
             print(sp)

@@ -341,7 +341,7 @@ int main(int argc, char** argv)
             ++rungs_written;
             rungs_unconverged += unconverged_steps(rr) > 0;
             rung_summaries.back().unconverged_protocol_steps = unconverged_steps(rr);
-            if (live)
+            if (!quiet) // stderr: also with --json, whose summary goes to stdout (a log of the ladder)
             {
                 auto const& t = rung.search.trials.back();
                 std::fprintf(stderr, "sc_jam: rung %d p %.4g (target %.4g) phi %.6f z %.3f dz %.4f: %zu trials, %lld steps, "
