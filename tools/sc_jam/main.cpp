@@ -327,7 +327,9 @@ int main(int argc, char** argv)
                 os << (phi_limit ? "pressure.phi_min = " : "pressure.targets = ")
                    << (phi_limit ? std::to_string(s.pressure.search.phi_min) : targets_text) << ": target "
                    << rung.search.target << " (rung " << rung.index << ") not reached after "
-                   << rung.search.trials.size() << " trials: " << rung.search.message;
+                   << rung.search.trials.size() << " trials: " << rung.search.message << "; trials (phi p verdict):";
+                for (auto const& t : rung.search.trials)
+                    os << " " << t.phi << " " << t.p << " " << scpack::protocol::to_string(t.verdict) << ";";
                 rung_failure = os.str();
                 return;
             }

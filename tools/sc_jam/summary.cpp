@@ -144,13 +144,18 @@ void print_search_summary(Outcome const& o, std::vector<RungSummary> const& rung
         for (auto const& r : rungs)
         {
             scpack::protocol::Trial const t = r.search.trials.empty() ? scpack::protocol::Trial{} : r.search.trials.back();
+            nlohmann::json trials = nlohmann::json::array();
+            for (auto const& x : r.search.trials)
+                trials.push_back({{"phi", x.phi}, {"p", x.p}, {"E", x.energy}, {"z", x.z}, {"steps", x.steps},
+                                  {"verdict", scpack::protocol::to_string(x.verdict)}});
             a.push_back({{"target", r.search.target},  {"reached", r.search.reached},
                          {"message", r.search.message}, {"p", t.p},
                          {"phi", t.phi},                {"z", t.z},
                          {"dz", t.dz},                  {"E", t.energy},
                          {"trials", r.search.trials.size()}, {"steps", r.search.steps},
                          {"wall_seconds", r.search.wall_seconds}, {"output", r.output},
-                         {"unconverged_protocol_steps", r.unconverged_protocol_steps}});
+                         {"unconverged_protocol_steps", r.unconverged_protocol_steps},
+                         {"trial_list", trials}});
         }
         std::cout << nlohmann::json{{"rungs", a},
                                     {"steps", o.result.steps},
