@@ -8,6 +8,7 @@
 # END (s from the start, default 540): when the campaign must have ended. PAPER_ALPHAS: the
 # waves (gpu_session.sh); PAPER_JOB_TIMEOUT (s, 420): a ladder running longer is ended, its
 # rungs written so far stay and are analysed. PAPER_PARALLEL (5): jobs sharing the GPU.
+# LADDER_DIRECT="10:3072:0.54 40:6144:0.1593": instead, bare ladders (no protocols) per alpha.
 set -uo pipefail
 OUT=${OUT:-/tmp/out}; mkdir -p "$OUT"
 S=$(date +%s); END=${END:-540}
@@ -15,6 +16,22 @@ since() { echo $(( $(date +%s) - S )); }
 export PYTHONUNBUFFERED=1
 TARGETS="sc_jam sc_analyze" bash benchmarks/gpu_session.sh probe || exit 1
 echo "== build and probe done at $(since) s"
+if [ -n "${LADDER_DIRECT:-}" ]; then
+  # LADDER_DIRECT="ALPHA:N:PHI ...": sc_jam ladders without protocols, side by side on the GPU,
+  # through benchmarks/pressure_ladder.py (the cost per rung at paper scale; a rung not reached
+  # prints its trials); then nothing else
+  for spec in $LADDER_DIRECT; do IFS=: read -r a n phi <<< "$spec"
+    timeout $(( END - $(since) - 20 )) python3 benchmarks/pressure_ladder.py --alpha "$a" --n "$n" --phi "$phi" \
+      --seeds ${LADDER_SEEDS:-1} --ladder "${LADDER:-1e-3:1e-7:2}" --backend cuda --sc-jam build-gpu/tools/sc_jam/sc_jam \
+      --min-box-over-length 2.2 --out "/tmp/ladder_a$a" > "$OUT/ladder_a$a.txt" 2>&1 &
+  done
+  wait
+  for spec in $LADDER_DIRECT; do a=${spec%%:*}; echo "== alpha $a"; cat "$OUT/ladder_a$a.txt"
+    cat /tmp/ladder_a$a/seed*/sc_jam.log > "$OUT/ladder_a${a}_log.txt" 2>/dev/null; cat "$OUT/ladder_a${a}_log.txt"
+    cp /tmp/ladder_a$a/ladder.json "$OUT/ladder_a$a.json" 2>/dev/null; done
+  REBUILD=0 bash benchmarks/gpu_session.sh bundle
+  exit 0
+fi
 DEADLINE=$(( END - $(since) )) PAPER_JOB_TIMEOUT=${PAPER_JOB_TIMEOUT:-420} PAPER_PARALLEL=${PAPER_PARALLEL:-5} \
   PAPER_ALPHAS="${PAPER_ALPHAS:-10,20,40@1 15,30@1 10,20,40@2}" REBUILD=0 bash benchmarks/gpu_session.sh paper
 echo "== paper ladders ended at $(since) s"

@@ -177,6 +177,13 @@ template <class M> class PressureTarget
             std::optional<double> const phi = next_phi(res.message);
             if (!phi)
                 break;
+            if (repeats(*phi))
+            {
+                std::ostringstream os;
+                os << "the next trial, at phi " << *phi << " from the same minimum, would repeat one already made";
+                res.message = os.str();
+                break;
+            }
             try
             {
                 res.trials.push_back(trial_at(*phi));
@@ -227,6 +234,18 @@ template <class M> class PressureTarget
     };
 
     bool within(double p) const { return std::abs(p - target_) <= prm_.rel_tol * target_; }
+
+    // Whether a trial at `phi` from the next base was made already (the same minimisation again:
+    // a search that no longer learns anything).
+    bool repeats(double phi) const
+    {
+        Minimum const* b = base();
+        int const from = b ? b->id : -1;
+        for (auto const& x : made_)
+            if (x.second == from && std::abs(x.first - phi) <= 1e-12 * phi)
+                return true;
+        return false;
+    }
 
     TrialVerdict judge(Trial const& t) const
     {
@@ -279,11 +298,16 @@ template <class M> class PressureTarget
     void restore(Minimum const& x) { m_.restore(x.packing, x.state); }
 
     // The minimum whose p is nearest the target from above (the base of every trial).
+    // The base of the next trial when it is above the target: the stateful minimum with p above
+    // the target nearest to it. Only a minimum with its state kept can be a base, and the
+    // bounds below the target count only for trials from it (below_of): an older minimum
+    // nearer the target whose state was pruned must not be `hi` (measured: with it as `hi`, the
+    // bound from the real base was ignored and one trial repeated 39 times, alpha 40).
     Minimum const* hi() const
     {
         Minimum const* h = nullptr;
         for (auto const& x : minima_)
-            if (x.trial.p > target_ && (!h || x.trial.p < h->trial.p))
+            if (x.has_state && x.trial.p > target_ && (!h || x.trial.p < h->trial.p))
                 h = &x;
         return h;
     }
@@ -308,6 +332,7 @@ template <class M> class PressureTarget
         double early = 0;
         if (Minimum const* h = hi())
             early = prm_.below_energy_factor * (h->trial.energy / (h->trial.p * h->trial.p)) * target_ * target_;
+        made_.emplace_back(phi, base ? base->id : -1);
         Trial t = minimise_here(early, base ? base->id : -1);
         prune();
         return t;
@@ -435,6 +460,7 @@ template <class M> class PressureTarget
     std::vector<Minimum> minima_; // every converged trial with p > 0, with its state
     std::vector<Below> belows_;   // every trial that unjammed or ended below early
     int next_id_ = 0;
+    std::vector<std::pair<double, int>> made_; // (phi, base id) of every trial made
     minimize::MinimizeResult last_{};
 };
 
