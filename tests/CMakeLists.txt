@@ -38,6 +38,7 @@ set(SCPACK_CORE_TESTS
   test_backend_contract.cpp
   test_collapse.cpp
   test_minimizer_params.cpp
+  test_pressure_search.cpp
 )
 # Tests that run the engine: built once per enabled backend.
 set(SCPACK_BACKEND_TESTS

@@ -13,8 +13,8 @@
 // nearest to it, scaled to the trial's phi (Minimizer::compress, dV/V exact). Near jamming the
 // harmonic contact law gives p linear in phi - phi_J, so the next phi is the linear
 // interpolation of p between the bracketing minima `hi` and `lo`, or, while `lo` has p = 0
-// (unjammed), the linear extrapolation through the two nearest minima above the target,
-// clamped inside the bracket. With `hi` alone it is the step that the affine bulk modulus of
+// (unjammed), the linear extrapolation through `hi` and the denser minimum of higher p nearest
+// to it, clamped inside the bracket. With `hi` alone it is the step that the affine bulk modulus of
 // `hi` predicts, d ln phi = (p_hi - target) / K_aff (affine_bulk_modulus below): the relaxed
 // modulus is smaller, so this step ends above the target and gives the second point of the
 // line. No step is larger than max_ln_phi_step in ln phi; a prediction outside the bracket is
@@ -410,17 +410,15 @@ template <class M> class PressureTarget
                 phi = lo->phi + (target_ - lo->p) / (h->trial.p - lo->p) * (hp - lo->phi);
             else
             {
-                // the minimum above hi nearest to it: with hi, a line p(phi) to extrapolate
+                // the denser minimum with the higher p nearest to hi: with hi, a line p(phi) to
+                // extrapolate (a minimum at lower phi with higher p lies on another branch: a
+                // collapsed trial, whose line would point the wrong way)
                 Minimum const* second = nullptr;
                 for (auto const& x : minima_)
-                    if (x.trial.p > h->trial.p && x.trial.phi != hp && (!second || x.trial.p < second->trial.p))
+                    if (x.trial.p > h->trial.p && x.trial.phi > hp && (!second || x.trial.p < second->trial.p))
                         second = &x;
                 if (second)
-                {
-                    double const slope = (second->trial.p - h->trial.p) / (second->trial.phi - hp);
-                    if (slope > 0)
-                        phi = hp - (h->trial.p - target_) / slope;
-                }
+                    phi = hp - (h->trial.p - target_) * (second->trial.phi - hp) / (second->trial.p - h->trial.p);
                 else if (h->trial.k_affine > 0)
                     phi = hp * std::exp(-(h->trial.p - target_) / h->trial.k_affine);
             }
