@@ -44,7 +44,7 @@ add_test(NAME sc_jam_protocol
 if(TARGET sc_analyze)
   add_test(NAME sc_jam_pressure
     COMMAND bash ${tools_src}/pressure.sh $<TARGET_FILE:sc_jam> $<TARGET_FILE:sc_analyze> ${work}/pressure)
-  set_tests_properties(sc_jam_pressure PROPERTIES LABELS tools TIMEOUT 300)
+  set_tests_properties(sc_jam_pressure PROPERTIES LABELS tools TIMEOUT 900) # ~30 s alone here; the sanitizer build is slower
 endif()
 
 # with scpack._core built: the installed Python package too (python/CMakeLists.txt)
