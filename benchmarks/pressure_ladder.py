@@ -13,6 +13,7 @@ Each seed is one sc_jam process (its rung files stay in <out>/seedS/); a seed al
 import argparse
 import json
 import os
+import re
 import subprocess
 import sys
 import time
@@ -23,12 +24,32 @@ except ImportError:
     h5py = None
 
 
+RUNG_LINE = re.compile(r"sc_jam: rung (\d+) p (\S+) \(target (\S+)\) phi (\S+) z (\S+) dz (\S+): (\d+) trials, "
+                       r"(\d+) steps, (\S+) s -> (\S+)")
+
+
+def partial_seed(d):
+    """The rungs a seed's sc_jam.log reports so far (a run still going or cut off): no summary."""
+    rungs = []
+    for line in open(os.path.join(d, "sc_jam.log")):
+        m = RUNG_LINE.match(line.strip())
+        if m:
+            k, p, t, phi, z, dz, trials, steps, sec, out = m.groups()
+            rungs.append({"target": float(t), "reached": True, "p": float(p), "phi": float(phi), "z": float(z),
+                          "dz": float(dz), "trials": int(trials), "steps": int(steps), "wall_seconds": float(sec),
+                          "output": out, "status": "converged (from the log)"})
+    return {"rungs": rungs, "steps": sum(r["steps"] for r in rungs), "wall_seconds": sum(r["wall_seconds"] for r in rungs),
+            "exit": None, "stderr": "partial: the run had not ended", "partial": True}
+
+
 def run_seed(args, seed, out):
     d = os.path.join(out, f"seed{seed}")
     os.makedirs(d, exist_ok=True)
     summary = os.path.join(d, "summary.json")
     if os.path.exists(summary):
         return json.load(open(summary))
+    if args.collect:
+        return partial_seed(d) if os.path.exists(os.path.join(d, "sc_jam.log")) else None
     cfg = {
         "scene": {"n": args.n, "alpha": args.alpha, "phi": args.phi, "seed": seed,
                   "min_box_over_length": args.min_box_over_length},
@@ -90,9 +111,13 @@ def main():
     ap.add_argument("--rule", default="smooth_theta", help="contact.near_parallel_rule (the campaigns' smooth_theta)")
     ap.add_argument("--sc-jam", default="build/tools/sc_jam/sc_jam")
     ap.add_argument("--out", required=True)
+    ap.add_argument("--collect", action="store_true",
+                    help="run nothing: tabulate what the seeds wrote so far (a seed still running or cut off: the "
+                         "rungs its sc_jam.log reports, marked partial)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     runs = {seed: run_seed(args, seed, args.out) for seed in args.seeds}
+    runs = {k: v for k, v in runs.items() if v is not None}
     json.dump({"args": vars(args), "runs": runs}, open(os.path.join(args.out, "ladder.json"), "w"), indent=1)
 
     lines = [f"alpha {args.alpha:g}, N {args.n}, seeds {' '.join(map(str, args.seeds))}, ladder {args.ladder}, "
@@ -109,7 +134,7 @@ def main():
     for t in targets:
         rs = [r for s in runs.values() for r in s["rungs"] if r["target"] == t]
         ok = [r for r in rs if r["reached"]]
-        conv = [r for r in ok if r["status"] == "converged"]
+        conv = [r for r in ok if str(r["status"]).startswith("converged")]
         if not ok:
             lines.append(f"| {t:.3g} | 0/{len(runs)} | - | - | - | - | - | - | - | - |")
             continue
@@ -122,10 +147,12 @@ def main():
             f"{mean('wall_seconds'):.1f} |")
     total_steps = sum(s["steps"] for s in runs.values())
     total_s = sum(s["wall_seconds"] for s in runs.values())
-    lines += ["", f"all seeds: {total_steps} FIRE steps, {total_s:.0f} s (first jam included); "
-              f"exit codes {[s['exit'] for s in runs.values()]}"]
+    lines += ["", f"all seeds: {total_steps} FIRE steps, {total_s:.0f} s (the first jam included where a seed "
+              f"ended; not in partial seeds' sums); exit codes {[s['exit'] for s in runs.values()]}"]
     for seed, s in runs.items():
-        if s["stderr"] and "not reached" in s["stderr"]:
+        if s.get("partial"):
+            lines.append(f"seed {seed}: partial (the run had not ended; {len(s['rungs'])} rungs so far)")
+        elif s["stderr"] and "not reached" in s["stderr"]:
             lines.append(f"seed {seed}: {s['stderr'].splitlines()[-1]}")
     table = "\n".join(lines)
     open(os.path.join(args.out, "table.md"), "w").write(table + "\n")
