@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "harness/force_balance.hpp"
 #include "harness/test_backend.hpp"
 #include "scpack/protocol/pressure_target.hpp"
 #include "scpack/scpack.hpp"
@@ -40,20 +41,6 @@ double virial_pressure(M& m)
     return tr / (3 * edge * edge * edge);
 }
 
-// max |F| over the rods against the mean contact force: the packing is a minimum.
-double force_residual(M& m)
-{
-    auto const c = m.contacts();
-    double fsum = 0;
-    for (auto const& x : c)
-        fsum += norm(x.force);
-    std::vector<Vec3<double>> F, T;
-    m.forces(F, T);
-    double max_f = 0;
-    for (auto const& f : F)
-        max_f = std::max(max_f, norm(f));
-    return max_f / (fsum / double(c.size()));
-}
 } // namespace
 
 TEST_CASE("a pressure ladder from 1e-3 to 1e-6 reaches every rung", "[pressure_target][ladder]")
@@ -75,7 +62,7 @@ TEST_CASE("a pressure ladder from 1e-3 to 1e-6 reaches every rung", "[pressure_t
         CHECK(std::abs(p - target) <= pp.rel_tol * target);
         CHECK(p == Approx(t.p).epsilon(1e-9));
         CHECK(m.packing().volume_fraction() == Approx(t.phi).epsilon(1e-12));
-        CHECK(force_residual(m) < 1e-3);
+        CHECK(test_harness::force_balance_residual(m) < 1e-3);
         CHECK(t.phi < phi_prev);
         CHECK(p < p_prev);
         CHECK(t.z <= z_prev + 0.02); // z falls (up to a rattler joining the contact network)
@@ -154,7 +141,7 @@ TEST_CASE("the affine bulk modulus matches a finite difference of p", "[pressure
     auto const p0 = m.packing();
     auto const rs = m.resume_state();
     auto const c0 = m.contacts();
-    double const k = protocol::affine_bulk_modulus(c0, double(p0.box.volume()), virial_pressure(m), 1.0);
+    double const k = observables::affine_bulk_modulus(c0, double(p0.box.volume()), virial_pressure(m), 1.0);
     double const h = 1e-6;
     auto p_at = [&](double dgamma) {
         m.restore(p0, rs);

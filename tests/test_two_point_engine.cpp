@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "harness/force_balance.hpp"
 #include "harness/gradient_check.hpp"
 #include "harness/random_geometry.hpp"
 #include "harness/scenes.hpp"
@@ -307,13 +308,5 @@ TEST_CASE("two_point: a small packing above jamming converges", "[minimize][two_
     CHECK(o.z > 6.0);
     CHECK(o.p > 0);
     // force balance against an independent recount of the mean contact force
-    double fsum = 0;
-    for (auto const& x : c)
-        fsum += norm(x.force);
-    std::vector<Vec3<double>> F, T;
-    m.forces(F, T);
-    double max_f = 0;
-    for (auto const& f : F)
-        max_f = std::max(max_f, norm(f));
-    CHECK(max_f < 1e-3 * fsum / double(c.size()));
+    CHECK(test_harness::force_balance_residual(m) < 1e-3);
 }

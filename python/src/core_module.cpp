@@ -99,14 +99,6 @@ struct FileResponse
 std::string const kCommandLine = "scpack (Python) " + std::string(scpack::version);
 
 // Apply the keyword overrides as sc_jam applies its command-line options, then validate.
-std::string resolved_config_value_targets(Settings const& s)
-{
-    std::string out;
-    for (double t : s.pressure.targets)
-        out += (out.empty() ? "" : ",") + (std::ostringstream() << t).str();
-    return out;
-}
-
 void apply_overrides(ParsedConfig& pc, int threads, long long max_steps, std::string const& protocols)
 {
     if (threads >= 0)
@@ -119,7 +111,7 @@ void apply_overrides(ParsedConfig& pc, int threads, long long max_steps, std::st
     // a ladder writes a file per rung as it goes (sc_jam's rung hook); these entry points return
     // one packing, so they refuse targets rather than hand back the last rung as if it were all
     if (!pc.settings.pressure.targets.empty())
-        throw ConfigError("pressure.targets = \"" + resolved_config_value_targets(pc.settings) +
+        throw ConfigError("pressure.targets = \"" + target_list_text(pc.settings.pressure.targets) +
                           "\": target pressures are run by sc_jam (--target-p or pressure.targets), not by "
                           "scpack.jam or respond");
     pc.resolved = resolved_config(pc.settings);

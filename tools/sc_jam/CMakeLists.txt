@@ -38,7 +38,7 @@ if(TARGET scpack_thrust_cuda)
   set_property(SOURCE backends.cpp APPEND PROPERTY COMPILE_DEFINITIONS SCJAM_HAVE_CUDA=1)
 endif()
 
-add_executable(sc_jam main.cpp signals.cpp summary.cpp)
+add_executable(sc_jam main.cpp respond_from.cpp signals.cpp summary.cpp)
 target_link_libraries(sc_jam PRIVATE sc_jam_front scpack::scpack nlohmann_json::nlohmann_json)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sc_jam PRIVATE CLI11::CLI11)

@@ -248,6 +248,8 @@ std::vector<double> parse_target_list(std::string const& text, std::string const
     return parse_targets(text, field);
 }
 
+std::string target_list_text(std::vector<double> const& targets) { return targets_string(targets); }
+
 ParsedConfig parse_config_over_stored(std::string const& stored_resolved, std::string const& overrides,
                                       std::string const& origin)
 {

@@ -40,8 +40,10 @@ std::string resolved_config(Settings const& s);
 // protocol.run's syntax ("bulk,shear"), for --protocol; `field` names it in messages.
 std::vector<scpack::box::Deformation> parse_protocol_list(std::string const& text, std::string const& field);
 
-// pressure.targets' syntax ("1e-4", "1e-2,1e-3", "1e-2:1e-7:2"), for --target-p.
+// pressure.targets' syntax ("1e-4", "1e-2,1e-3", "1e-2:1e-7:2"), for --target-p; and the
+// targets as the resolved config writes them (comma-separated).
 std::vector<double> parse_target_list(std::string const& text, std::string const& field);
+std::string target_list_text(std::vector<double> const& targets);
 
 // --from: the packing file's stored (resolved) config with `overrides` (a JSON object holding
 // only protocol, pressure, output and execution sections; empty: none) merged over it. The

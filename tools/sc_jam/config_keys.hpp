@@ -49,6 +49,7 @@ std::vector<scpack::box::Deformation> parse_protocols(std::string const& text, s
 
 // pressure.targets' syntax (config_keys.cpp); `field` names it in messages.
 std::vector<double> parse_targets(std::string const& text, std::string const& field);
+std::string targets_string(std::vector<double> const& v);
 
 // A value for a message (JSON, cut at 60 characters).
 std::string show(json const& v);

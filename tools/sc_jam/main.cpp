@@ -37,63 +37,13 @@
 #include "h5util.hpp"
 #include "input.hpp"
 #include "output.hpp"
+#include "respond_from.hpp"
 #include "response_io.hpp"
 #include "signals.hpp"
 #include "summary.hpp"
 #include "scpack/core/error.hpp"
 
-namespace
-{
-
 using namespace scjam;
-
-std::string read_text(std::string const& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw ConfigError(path + ": cannot read the config file");
-    std::ostringstream os;
-    os << in.rdbuf();
-    return os.str();
-}
-
-// sc_jam --from: the protocols on a packing file, written as a copy of it with /response.
-int respond_from(PackingFile const& in, std::string const& from, Settings const& s, BackendEntry const& be,
-                 std::string const& command_line, bool quiet, bool json_summary)
-{
-    Response r;
-    try
-    {
-        r = be.respond(s, in.packing);
-    }
-    catch (Interrupted const& e)
-    {
-        report_protocols_interrupted(e);
-        return 128 + e.signal;
-    }
-    catch (std::exception const& e)
-    {
-        std::cerr << "sc_jam: --from " << from << ": " << e.what() << "\n";
-        return 1;
-    }
-    try
-    {
-        HoldSignals hold;
-        write_response_copy(from, s.output_path, r, s.protocol, command_line);
-    }
-    catch (std::exception const& e)
-    {
-        std::cerr << "sc_jam: cannot write " << s.output_path << ": " << e.what() << "\n";
-        return 1;
-    }
-    note_late_signal("the protocols");
-    bool const ok = unconverged_steps(r) == 0;
-    if (json_summary || !quiet)
-        print_response_summary(r, from, s.output_path, json_summary);
-    return ok ? 0 : 3;
-}
-
-} // namespace
 
 int main(int argc, char** argv)
 {
@@ -309,9 +259,6 @@ int main(int argc, char** argv)
     // interrupted or failed ladder keeps the rungs before; a rung not reached writes nothing.
     int rungs_written = 0, rungs_unconverged = 0;
     std::vector<RungSummary> rung_summaries;
-    std::string targets_text;
-    for (double t : s.pressure.targets)
-        targets_text += (targets_text.empty() ? "" : ",") + (std::ostringstream() << t).str();
     std::string rung_failure;
     bool phi_limit = false;
     if (searching)
@@ -325,7 +272,7 @@ int main(int argc, char** argv)
                 std::ostringstream os;
                 phi_limit = rung.search.message.find("phi_min") != std::string::npos;
                 os << (phi_limit ? "pressure.phi_min = " : "pressure.targets = ")
-                   << (phi_limit ? std::to_string(s.pressure.search.phi_min) : targets_text) << ": target "
+                   << (phi_limit ? std::to_string(s.pressure.search.phi_min) : target_list_text(s.pressure.targets)) << ": target "
                    << rung.search.target << " (rung " << rung.index << ") not reached after "
                    << rung.search.trials.size() << " trials: " << rung.search.message << "; trials (phi p verdict):";
                 for (auto const& t : rung.search.trials)

@@ -188,7 +188,7 @@ Response respond_policy(Backend backend, Settings const& s,
         auto const contacts = m.contacts();
         double const k_n = double(params.contact.k_n);
         double const p0 = scpack::observables::compute_observables(m.packing(), contacts, k_n).p;
-        double const k_aff = scpack::protocol::affine_bulk_modulus(contacts, double(m.box().volume()), p0, k_n);
+        double const k_aff = scpack::observables::affine_bulk_modulus(contacts, double(m.box().volume()), p0, k_n);
         if (p0 > 0 && k_aff > 0)
             rp.dgamma = std::min(rp.dgamma, s.protocol.dgamma_rel * p0 / k_aff);
     }

@@ -146,8 +146,7 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         return res;
     }
 
-    // From an on_check: end the minimisation after this check window with `s` and `why` (a
-    // caller's own stopping rule, e.g. protocol/pressure_target.hpp's early verdict).
+    // From an on_check: end after this window with `s`, `why` (pressure_target.hpp's early verdict).
     void end_after_this_check(Status s, std::string why) { caller_end_.emplace(s, std::move(why)); }
 
     // The stopping rules, applied once per check window; true when the run ends (res filled).
