@@ -32,3 +32,10 @@ scpack_bench_on_backends(bench_soak bench_soak.cpp)
 include(${PROJECT_SOURCE_DIR}/cmake/scpack_eigen.cmake)
 add_executable(bench_moduli_omp bench_moduli.cpp)
 target_link_libraries(bench_moduli_omp PRIVATE scpack::scpack scpack_eigen)
+
+# The linear response of one packing file: stiffness assembly, LU, solves, moduli and the Newton
+# polish, timed (reads sc_jam's files: needs the tools)
+if(TARGET sc_jam_front)
+  add_executable(bench_hessian bench_hessian.cpp)
+  target_link_libraries(bench_hessian PRIVATE sc_jam_front scpack_eigen)
+endif()

@@ -42,6 +42,15 @@ def pm(v, e, digits=3):
     return s + (f" ± {e:.2g}" if e is not None else " (no error: 2 points)")
 
 
+def K_of(p):
+    """The packing's K as sc_analyze uses it (K_used: the quasistatic fit, or the Hessian's)."""
+    return (p.get("K_used") or {}).get("value")
+
+
+def mu_of(p):
+    return (p.get("mu_used") or {}).get("value")
+
+
 def rows(an):
     out = []
     packs = an.get("packings", [])
@@ -93,27 +102,27 @@ def rows(an):
     # K near jamming: the plateau K_0 ~ alpha^-3 (-2.9); K = 0.0015 dz far above
     k0 = []
     for g in by_alpha:
-        ps = [p for p in packs if round(p["alpha"], 6) == round(g["alpha"], 6) and p.get("bulk") and p["bulk"].get("K")
-              and p.get("dz") is not None]
+        ps = [p for p in packs if round(p["alpha"], 6) == round(g["alpha"], 6) and K_of(p) and p.get("dz") is not None]
         if ps:
             low = min(ps, key=lambda p: p["dz"])
-            k0.append((g["alpha"], low["bulk"]["K"], low["dz"]))
-            out.append((f"K at the lowest dz, alpha {g['alpha']:g}", f"{low['bulk']['K']:.3g} at dz {low['dz']:.2f}",
-                        "plateau K_0, read off its Fig. 6A only", "packings[].bulk.K (here)"))
+            k0.append((g["alpha"], K_of(low), low["dz"]))
+            out.append((f"K at the lowest dz, alpha {g['alpha']:g}", f"{K_of(low):.3g} at dz {low['dz']:.2f}"
+                        f" ({low['K_used']['source']})",
+                        "plateau K_0, read off its Fig. 6A only", "packings[].K_used (here)"))
     if len(k0) >= 2:
         r = fit([math.log(a) for a, _, _ in k0], [math.log(k) for _, k, _ in k0])
         if r:
             out.append(("K_0 ~ alpha^-y through those: y", pm(-r[0], r[1]) + f" ({r[3]} alphas)",
                         "y ≈ 3 (2.9)", "(here)"))
-    withk = [p for p in packs if p.get("bulk") and p["bulk"].get("K") is not None and p.get("dz") is not None]
+    withk = [p for p in packs if K_of(p) is not None and p.get("dz") is not None]
     if len(withk) >= 2:
-        r = fit([p["dz"] for p in withk], [p["bulk"]["K"] for p in withk])
+        r = fit([p["dz"] for p in withk], [K_of(p) for p in withk])
         if r:
             out.append(("slope of K vs dz, all packings", pm(r[0], r[1]) + f" ({r[3]} packings)",
                         "0.0015 (its line K = 0.0015 dz, large dz)", "(here)"))
-    withmu = [p for p in packs if p.get("shear") and p["shear"].get("mu") is not None and (p.get("dz") or 0) > 0]
+    withmu = [p for p in packs if mu_of(p) is not None and (p.get("dz") or 0) > 0]
     if withmu:
-        v = [p["shear"]["mu"] * p["alpha"] ** 2 / p["dz"] for p in withmu]
+        v = [mu_of(p) * p["alpha"] ** 2 / p["dz"] for p in withmu]
         m = sum(v) / len(v)
         e = (math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1) / len(v)) if len(v) > 1 else None)
         out.append(("mean of mu alpha^2 / dz", pm(m, e) + f" ({len(v)} packings)", "1 (its line mu alpha^2 = dz)", "(here)"))

@@ -39,6 +39,7 @@ set(SCPACK_CORE_TESTS
   test_collapse.cpp
   test_minimizer_params.cpp
   test_pressure_search.cpp
+  test_stiffness.cpp
 )
 # Tests that run the engine: built once per enabled backend.
 set(SCPACK_BACKEND_TESTS
@@ -53,7 +54,7 @@ set(SCPACK_BACKEND_TESTS
   test_pressure_target.cpp
 )
 # Backend tests that need Eigen (the fits): host compilers only (omp, thrust-omp).
-set(host_only_srcs test_moduli.cpp)
+set(host_only_srcs test_moduli.cpp test_hessian_response.cpp)
 include(${PROJECT_SOURCE_DIR}/cmake/scpack_eigen.cmake)
 
 foreach(src IN LISTS SCPACK_CORE_TESTS)
@@ -68,7 +69,7 @@ foreach(src IN LISTS SCPACK_BACKEND_TESTS)
 endforeach()
 
 add_executable(scpack_tests_core ${core_srcs} ${SCPACK_CATCH_MAIN_SRC})
-target_link_libraries(scpack_tests_core PRIVATE scpack::scpack ${SCPACK_CATCH_MAIN})
+target_link_libraries(scpack_tests_core PRIVATE scpack::scpack scpack_eigen ${SCPACK_CATCH_MAIN})
 target_include_directories(scpack_tests_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME core COMMAND scpack_tests_core)
 

@@ -226,7 +226,9 @@ class Packing:
         return _json_of(self.config, "given")
 
     def moduli(self) -> dict:
-        """The fitted moduli of ``response/`` (K, K_s, mu, mu_s and their errors); empty without it."""
+        """The fitted moduli of ``response/`` (K, K_s, mu, mu_s and their errors), and those of the
+        linear response under ``"hessian"`` (a dict: K, K_s, mu, mu_s, their affine parts, the
+        solves' residuals); empty without a response."""
         out = {}
         if self.response is None:
             return out
@@ -237,6 +239,10 @@ class Packing:
             for key in (m, m + "_err", m + "_s", m + "_s_err"):
                 if key in s:
                     out[key] = s[key]
+        h = self.response.get("hessian")
+        if isinstance(h, Record):
+            out["hessian"] = {k: h[k] for k in ("K", "K_s", "mu", "mu_s", "K_affine", "K_s_affine", "mu_affine",
+                                                "mu_s_affine", "residual_bulk", "residual_shear", "status") if k in h}
         return out
 
 

@@ -178,7 +178,7 @@ Jam respond_jam(Jam const& in, std::string const& overrides, int threads, std::s
     j.pc.given = in.pc.given;
     apply_overrides(j.pc, threads, 0, protocols);
     if (j.pc.settings.protocol.run.empty())
-        throw ConfigError("protocols: give bulk, shear or both (or protocol.run)");
+        throw ConfigError("protocols: give bulk, shear and/or hessian (or protocol.run)");
     j.response = respond_with(backend_of(j.pc.settings), j.pc.settings, j.outcome.packing);
     return j;
 }
@@ -201,7 +201,7 @@ FileResponse respond_file(std::string const& path, std::string const& overrides,
     fr.pc.given = in.config_given;
     apply_overrides(fr.pc, threads, 0, protocols);
     if (fr.pc.settings.protocol.run.empty())
-        throw ConfigError("protocols: give bulk, shear or both (or protocol.run)");
+        throw ConfigError("protocols: give bulk, shear and/or hessian (or protocol.run)");
     fr.response = respond_with(backend_of(fr.pc.settings), fr.pc.settings, in.packing);
     return fr;
 }

@@ -31,6 +31,34 @@ done
 # the packing itself is the input's
 h5diff jam.h5 from.h5 /particles /particles > /dev/null || fail "--from output's /particles differ from the input's"
 
+# the linear response (docs/linear_response.md): --protocol hessian alone and beside the series.
+# Its K and mu must match the quasistatic fits of the same packing (independent methods: 1 % or
+# 3 of the fit's errors), the series must be bit for bit those without it, and the Hessian's
+# minimisation must have converged.
+"$sc_jam" --from jam.h5 --protocol hessian -o hes.h5 -t 1 > hes.txt 2>&1 || fail "--protocol hessian exit $? ($(cat hes.txt))"
+grep -q "hessian: K " hes.txt || fail "summary lacks the hessian line: $(cat hes.txt)"
+for d in K K_s mu mu_s K_affine mu_affine residual_bulk residual_shear asymmetry status fire_steps dofs; do
+  h5ls "hes.h5/response/hessian/$d" > /dev/null 2>&1 || fail "hes.h5 lacks /response/hessian/$d"
+done
+h5ls hes.h5/response/bulk > /dev/null 2>&1 && fail "--protocol hessian wrote a bulk series"
+"$sc_jam" --from jam.h5 --protocol bulk,shear,hessian -o all.h5 -t 1 > all.txt 2>&1 || fail "bulk,shear,hessian exit $?"
+for g in bulk shear; do
+  for d in strain p sigma steps; do
+    h5diff jam.h5 all.h5 "/response/$g/$d" "/response/$g/$d" > /dev/null || fail "/response/$g/$d changes beside hessian"
+  done
+done
+h5diff hes.h5 all.h5 /response/hessian/K /response/hessian/K > /dev/null || fail "hessian K differs with the series beside it"
+val() { h5dump -d "$2" "$1" 2>/dev/null | awk '/\(0\):/ {print $2; exit}'; }
+awk -v k="$(val hes.h5 /response/hessian/K)" -v kq="$(val jam.h5 /response/bulk/K)" -v e="$(val jam.h5 /response/bulk/K_err)" \
+    -v m="$(val hes.h5 /response/hessian/mu)" -v mq="$(val jam.h5 /response/shear/mu)" -v me="$(val jam.h5 /response/shear/mu_err)" \
+    -v r="$(val hes.h5 /response/hessian/residual_bulk)" -v st="$(val hes.h5 /response/hessian/status)" 'BEGIN {
+  d = k - kq; if (d < 0) d = -d; dm = m - mq; if (dm < 0) dm = -dm
+  ok = (k > 0 && d <= 0.01 * kq + 3 * e && dm <= 0.01 * mq + 3 * me && r < 1e-10 && st == 0)
+  printf "%s  hessian K %s vs %s +- %s, mu %s vs %s +- %s, residual %s, status %s\n", ok ? "ok  " : "FAIL", k, kq, e, m, mq, me, r, st
+  exit !ok }' || fail "hessian moduli against the quasistatic fits"
+expect_bad_twice() { "$sc_jam" --from jam.h5 --protocol hessian,hessian -o twice.h5 -t 1 > /dev/null 2> twice.err; }
+expect_bad_twice; [[ $? -eq 2 ]] && grep -q "hessian given twice" twice.err && [[ ! -e twice.h5 ]] || fail "hessian,hessian: $(cat twice.err)"
+
 # bad input: exit 2, one line naming the cause, nothing written
 expect_bad() { # NAME EXPECTED-SUBSTRING ARGS...
   local name=$1 want=$2; shift 2

@@ -15,11 +15,11 @@ using scpack::analysis::CollapsePoint;
 
 using Quantity = std::function<std::optional<double>(PackingStats const&)>;
 
-// The response series a quantity comes from (none: a property of the packing itself).
-using Series = std::function<std::optional<ModulusResult> const*(PackingStats const&)>;
+// The modulus a quantity comes from (none: a property of the packing itself).
+using Source = std::function<std::optional<UsedModulus> const*(PackingStats const&)>;
 
 Collapse collapse(std::vector<PackingStats> const& ps, std::string name, std::string quantity, Quantity const& y,
-                  CollapseOptions const& options, double paper_a, double paper_b, Series const& series = {})
+                  CollapseOptions const& options, double paper_a, double paper_b, Source const& source = {})
 {
     Collapse c;
     c.name = std::move(name), c.quantity = std::move(quantity);
@@ -29,11 +29,11 @@ Collapse collapse(std::vector<PackingStats> const& ps, std::string name, std::st
     for (auto const& s : ps)
     {
         std::optional<double> const v = y(s);
-        std::optional<ModulusResult> const* from = series ? series(s) : nullptr;
+        std::optional<UsedModulus> const* from = source ? source(s) : nullptr;
         if (from && *from && (*from)->unconverged_steps > 0)
             // a modulus over steps that are not minima carries the minimiser's error: not used
-            c.excluded.push_back(s.path + ": " + c.quantity + " from a series with " +
-                                 std::to_string((*from)->unconverged_steps) + " unconverged step(s)");
+            c.excluded.push_back(s.path + ": " + c.quantity + " from " + (*from)->source + " with " +
+                                 std::to_string((*from)->unconverged_steps) + " unconverged minimisation(s)");
         else if (!(s.dz > 0))
             c.excluded.push_back(s.path + ": dz = " + std::to_string(s.dz) + " is not > 0");
         else if (!v)
@@ -63,9 +63,9 @@ Collapse collapse(std::vector<PackingStats> const& ps, std::string name, std::st
 std::optional<double> side_bulk(PackingStats const& s) { return s.K_hat_s; }
 std::optional<double> shear_modulus(PackingStats const& s)
 {
-    if (!s.shear || !std::isfinite(s.shear->fit.modulus))
+    if (!s.mu_used || !std::isfinite(s.mu_used->value))
         return std::nullopt;
-    return s.shear->fit.modulus;
+    return s.mu_used->value;
 }
 
 } // namespace
@@ -76,8 +76,8 @@ std::vector<Collapse> fit_collapses(std::vector<PackingStats> const& ps)
     CollapseOptions no_a = free_a;
     no_a.fixed_a = 0.0;
     return {collapse(ps, "overlap", "mean_sq_overlap", [](PackingStats const& s) { return std::optional(s.mean_sq_overlap); }, free_a, 3, 3),
-            collapse(ps, "K_hat_s", "K_hat_s", side_bulk, free_a, 3, 0.9, [](PackingStats const& s) { return &s.bulk; }),
-            collapse(ps, "mu_alpha2", "mu", shear_modulus, no_a, 0, 2, [](PackingStats const& s) { return &s.shear; })};
+            collapse(ps, "K_hat_s", "K_hat_s", side_bulk, free_a, 3, 0.9, [](PackingStats const& s) { return &s.K_used; }),
+            collapse(ps, "mu_alpha2", "mu", shear_modulus, no_a, 0, 2, [](PackingStats const& s) { return &s.mu_used; })};
 }
 
 } // namespace scanalyze

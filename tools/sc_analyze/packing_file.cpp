@@ -263,6 +263,25 @@ std::optional<ResponseSeries> read_series(Reader const& r, std::string const& ki
     return s;
 }
 
+std::optional<HessianModuli> read_hessian(Reader const& r)
+{
+    std::string const g = "/response/hessian/";
+    if (!r.has("/response/hessian"))
+        return std::nullopt;
+    HessianModuli h;
+    h.K = r.scalar<double>(g + "K");
+    h.K_s = r.scalar<double>(g + "K_s");
+    h.mu = r.scalar<double>(g + "mu");
+    h.mu_s = r.scalar<double>(g + "mu_s");
+    h.K_affine = r.scalar<double>(g + "K_affine");
+    h.mu_affine = r.scalar<double>(g + "mu_affine");
+    h.residual_bulk = r.scalar<double>(g + "residual_bulk");
+    h.residual_shear = r.scalar<double>(g + "residual_shear");
+    h.asymmetry = r.scalar<double>(g + "asymmetry");
+    h.status = r.scalar<int>(g + "status");
+    return h;
+}
+
 } // namespace
 
 PackingFile read_packing_file(std::string const& path)
@@ -296,6 +315,7 @@ PackingFile read_packing_file(std::string const& path)
     p.file_p = optional_scalar(r, "/observables/p");
     p.bulk = read_series(r, "bulk");
     p.shear = read_series(r, "shear");
+    p.hessian = read_hessian(r);
     return p;
 }
 

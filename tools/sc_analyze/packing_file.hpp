@@ -29,6 +29,15 @@ struct ResponseSeries
     std::optional<double> stored_modulus, stored_modulus_err, stored_side, stored_side_err;
 };
 
+// /response/hessian: the moduli of the linear response (sc_jam --protocol hessian).
+struct HessianModuli
+{
+    double K = 0, K_s = 0, mu = 0, mu_s = 0;
+    double K_affine = 0, mu_affine = 0;
+    double residual_bulk = 0, residual_shear = 0, asymmetry = 0;
+    int status = 0; // of the minimisation it was taken after (0 converged)
+};
+
 struct PackingFile
 {
     std::string path;
@@ -43,6 +52,7 @@ struct PackingFile
     std::string config_note;            // why config_alpha is absent
     std::optional<double> file_z, file_p; // /observables/z, /observables/p (for the cross-check)
     std::optional<ResponseSeries> bulk, shear;
+    std::optional<HessianModuli> hessian;
 };
 
 // Throws ReadError for anything that is not a complete, finite scpack-packing file.

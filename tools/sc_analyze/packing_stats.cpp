@@ -91,6 +91,21 @@ std::optional<ModulusResult> refit(std::optional<ResponseSeries> const& series)
     return m;
 }
 
+// The rule of UsedModulus (packing_stats.hpp).
+std::optional<UsedModulus> used(std::optional<ModulusResult> const& q, std::optional<HessianModuli> const& h, bool bulk)
+{
+    auto quasistatic = [&] {
+        return UsedModulus{q->fit.modulus, q->fit.side, q->fit.modulus_err, "quasistatic", q->unconverged_steps};
+    };
+    if (q && q->unconverged_steps == 0)
+        return quasistatic();
+    if (h)
+        return UsedModulus{bulk ? h->K : h->mu, bulk ? h->K_s : h->mu_s, NAN, "hessian", h->status != 0 ? 1 : 0};
+    if (q)
+        return quasistatic();
+    return std::nullopt;
+}
+
 } // namespace
 
 double rel_diff(double a, double b)
@@ -121,14 +136,17 @@ PackingStats compute_stats(PackingFile const& p)
     pressure(p, s);
     s.bulk = refit(p.bulk);
     s.shear = refit(p.shear);
+    s.hessian = p.hessian;
+    s.K_used = used(s.bulk, p.hessian, true);
+    s.mu_used = used(s.shear, p.hessian, false);
     // the side-contact moduli per side contact and per unit length (docs/analysis.md)
-    auto reduced = [&](std::optional<ModulusResult> const& m) -> std::optional<double> {
-        if (!m || !std::isfinite(m->fit.side) || !(s.z_s > 0) || !(s.phi > 0))
+    auto reduced = [&](std::optional<UsedModulus> const& m) -> std::optional<double> {
+        if (!m || !std::isfinite(m->side) || !(s.z_s > 0) || !(s.phi > 0))
             return std::nullopt;
-        return m->fit.side * s.l_mean / (s.phi * s.z_s);
+        return m->side * s.l_mean / (s.phi * s.z_s);
     };
-    s.K_hat_s = reduced(s.bulk);
-    s.mu_hat_s = reduced(s.shear);
+    s.K_hat_s = reduced(s.K_used);
+    s.mu_hat_s = reduced(s.mu_used);
     s.file_z = p.file_z;
     s.file_p = p.file_p;
     if (s.file_z)

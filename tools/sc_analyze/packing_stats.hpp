@@ -20,6 +20,18 @@ struct ModulusResult
     std::optional<double> stored_modulus, stored_modulus_err; // the file's own fit
 };
 
+// The modulus a packing contributes to the fits and collapses (docs/analysis.md): the
+// quasistatic fit where every step of its series converged; else the Hessian's
+// (response/hessian) where the file has it; else the quasistatic fit, flagged by its
+// unconverged steps (the collapses leave it out).
+struct UsedModulus
+{
+    double value = 0, side = 0;
+    double err = 0;            // the fit's standard error of value (NaN for the Hessian's: no fit)
+    std::string source;        // "quasistatic" or "hessian"
+    int unconverged_steps = 0; // quasistatic: its unconverged steps; hessian: 1 if its minimisation did not converge
+};
+
 struct PackingStats
 {
     std::string path, status;
@@ -32,6 +44,8 @@ struct PackingStats
     double mean_sq_overlap = 0, phi = 0, volume = 0, edge = 0;
     double l_mean = 0; // number mean of the cylinder lengths: the l of the side-contact rescalings
     std::optional<ModulusResult> bulk, shear;
+    std::optional<HessianModuli> hessian;
+    std::optional<UsedModulus> K_used, mu_used;
     // K_hat_s = K_s l / (phi z_s), mu_hat_s = mu_s l / (phi z_s) (absent without the fit or z_s)
     std::optional<double> K_hat_s, mu_hat_s;
     // cross-check with /observables (absent when the file has none)

@@ -46,6 +46,33 @@ json modulus(std::optional<ModulusResult> const& m, std::string const& name)
             {"stored_" + name + "_err", num(m->stored_modulus_err)}};
 }
 
+json used(std::optional<UsedModulus> const& m)
+{
+    if (!m)
+        return nullptr;
+    return {{"value", num(m->value)},
+            {"err", num(m->err)},
+            {"side", num(m->side)},
+            {"source", m->source},
+            {"unconverged", m->unconverged_steps}};
+}
+
+json hessian(std::optional<HessianModuli> const& h)
+{
+    if (!h)
+        return nullptr;
+    return {{"K", num(h->K)},
+            {"K_s", num(h->K_s)},
+            {"mu", num(h->mu)},
+            {"mu_s", num(h->mu_s)},
+            {"K_affine", num(h->K_affine)},
+            {"mu_affine", num(h->mu_affine)},
+            {"residual_bulk", num(h->residual_bulk)},
+            {"residual_shear", num(h->residual_shear)},
+            {"asymmetry", num(h->asymmetry)},
+            {"status", h->status}};
+}
+
 json packing(PackingStats const& s)
 {
     json j = {{"path", s.path},
@@ -76,7 +103,10 @@ json packing(PackingStats const& s)
               {"K_hat_s", num(s.K_hat_s)},
               {"mu_hat_s", num(s.mu_hat_s)},
               {"bulk", modulus(s.bulk, "K")},
-              {"shear", modulus(s.shear, "mu")}};
+              {"shear", modulus(s.shear, "mu")},
+              {"hessian", hessian(s.hessian)},
+              {"K_used", used(s.K_used)},
+              {"mu_used", used(s.mu_used)}};
     if (s.file_z || s.file_p)
         j["cross_check"] = {{"z_file", num(s.file_z)},
                             {"p_file", num(s.file_p)},

@@ -32,7 +32,7 @@ void print_summary(std::ostream& out, Analysis const& a, std::string const& outp
     out << line;
     for (auto const& s : a.packings)
     {
-        double const K = s.bulk ? s.bulk->fit.modulus : NAN, mu = s.shear ? s.shear->fit.modulus : NAN;
+        double const K = s.K_used ? s.K_used->value : NAN, mu = s.mu_used ? s.mu_used->value : NAN;
         std::snprintf(line, sizeof line, "%-10.6g %6lld %8.4f %8.4f %7.4f %9.4f %11.4e %11s %11s  %s\n", s.alpha, s.n,
                       s.z, s.z_e, s.f, s.dz, s.p, fmt("%.4e", K).c_str(), fmt("%.4e", mu).c_str(), s.path.c_str());
         out << line;

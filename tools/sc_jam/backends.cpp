@@ -1,5 +1,7 @@
 #include "backends.hpp"
 
+#include "response_io.hpp"
+
 namespace scjam
 {
 
@@ -23,6 +25,13 @@ BackendEntry const* find_backend(std::string const& name)
         if (name == e.name)
             return &e;
     return nullptr;
+}
+
+Response BackendEntry::respond(Settings const& s, scpack::Packing<double> const& start) const
+{
+    Response r = respond_on_backend(s, start);
+    complete_hessian(r, s);
+    return r;
 }
 
 std::string backend_names()

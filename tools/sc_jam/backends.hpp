@@ -20,7 +20,11 @@ struct BackendEntry
     char const* name;
     char const* description;
     RunFunction run;
-    RespondFunction respond;
+    RespondFunction respond_on_backend; // the protocols' minimisations and series
+
+    // The protocols on `start`: the backend's part, then the Hessian's moduli where
+    // protocol.run asks for them (host code: response_io.cpp's complete_hessian).
+    Response respond(Settings const& s, scpack::Packing<double> const& start) const;
 };
 
 std::vector<BackendEntry> const& backend_registry();

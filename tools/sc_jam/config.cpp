@@ -238,7 +238,7 @@ std::string config_reference_text()
 namespace scjam
 {
 
-std::vector<scpack::box::Deformation> parse_protocol_list(std::string const& text, std::string const& field)
+ProtocolList parse_protocol_list(std::string const& text, std::string const& field)
 {
     return parse_protocols(text, field);
 }

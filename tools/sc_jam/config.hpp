@@ -38,7 +38,7 @@ std::string config_reference_text();
 std::string resolved_config(Settings const& s);
 
 // protocol.run's syntax ("bulk,shear"), for --protocol; `field` names it in messages.
-std::vector<scpack::box::Deformation> parse_protocol_list(std::string const& text, std::string const& field);
+ProtocolList parse_protocol_list(std::string const& text, std::string const& field);
 
 // pressure.targets' syntax ("1e-4", "1e-2,1e-3", "1e-2:1e-7:2"), for --target-p; and the
 // targets as the resolved config writes them (comma-separated).

@@ -30,34 +30,44 @@ char const* type_name(Type t)
 }
 
 
-// protocol.run: "bulk", "shear" or both, comma-separated, each once ("" none).
-std::string protocols_string(std::vector<scpack::box::Deformation> const& v)
+// protocol.run: "bulk", "shear", "hessian", comma-separated, each once ("" none).
+std::string protocols_string(ProtocolList const& v)
 {
     std::string out;
-    for (auto d : v)
+    for (auto d : v.quasistatic)
         out += (out.empty() ? "" : ",") + std::string(scpack::box::to_string(d));
+    if (v.hessian)
+        out += (out.empty() ? "" : ",") + std::string("hessian");
     return out;
 }
 
-std::vector<scpack::box::Deformation> parse_protocols(std::string const& text, std::string const& field)
+ProtocolList parse_protocols(std::string const& text, std::string const& field)
 {
-    std::vector<scpack::box::Deformation> v;
+    ProtocolList v;
     std::stringstream in(text);
     std::string item;
     while (std::getline(in, item, ','))
     {
         item.erase(0, item.find_first_not_of(" "));
         item.erase(item.find_last_not_of(" ") + 1);
+        if (item == "hessian")
+        {
+            if (v.hessian)
+                throw ConfigError(field + " = \"" + text + "\": hessian given twice");
+            v.hessian = true;
+            continue;
+        }
         scpack::box::Deformation d{};
         if (item == "bulk")
             d = scpack::box::Deformation::bulk;
         else if (item == "shear")
             d = scpack::box::Deformation::shear;
         else
-            throw ConfigError(field + " = \"" + text + "\": unknown protocol \"" + item + "\" (known: bulk, shear)");
-        if (std::find(v.begin(), v.end(), d) != v.end())
+            throw ConfigError(field + " = \"" + text + "\": unknown protocol \"" + item +
+                              "\" (known: bulk, shear, hessian)");
+        if (std::find(v.quasistatic.begin(), v.quasistatic.end(), d) != v.quasistatic.end())
             throw ConfigError(field + " = \"" + text + "\": " + item + " given twice");
-        v.push_back(d);
+        v.quasistatic.push_back(d);
     }
     return v;
 }
@@ -301,8 +311,8 @@ std::vector<Key> const& keys()
             threads),
         // --- protocol (docs/moduli.md) -------------------------------------------------------
         Key{"protocol", "run", Type::string, json(),
-            "quasistatic protocols after the jam, comma-separated: bulk (K, K_s) and/or shear (mu, mu_s); empty: "
-            "none (--protocol overrides)",
+            "protocols after the jam, comma-separated: bulk (K, K_s) and/or shear (mu, mu_s), quasistatic; hessian "
+            "(K, K_s, mu, mu_s from the linear response, docs/linear_response.md); empty: none (--protocol overrides)",
             [](Settings& s, json const& v) { s.protocol.run = parse_protocols(v.get<std::string>(), "protocol.run"); },
             [](Settings const& s) { return json(protocols_string(s.protocol.run)); }},
         INT("protocol", "steps", "strain steps per protocol (>= 1)", protocol.steps),

@@ -45,7 +45,7 @@ std::vector<Key> const& keys();
 std::vector<std::string> sections();
 
 // protocol.run's syntax ("bulk,shear"); `field` names it in messages.
-std::vector<scpack::box::Deformation> parse_protocols(std::string const& text, std::string const& field);
+ProtocolList parse_protocols(std::string const& text, std::string const& field);
 
 // pressure.targets' syntax (config_keys.cpp); `field` names it in messages.
 std::vector<double> parse_targets(std::string const& text, std::string const& field);

@@ -295,6 +295,45 @@ template <class Sink> void pressure(Sink& f, PressureRung const& rung, PressureS
     });
 }
 
+// response/hessian: the moduli of the linear response at zero strain (docs/linear_response.md)
+// and the minimisation and solves they rest on.
+template <class Sink> void hessian(Sink& f, HessianRecord const& h, ProtocolSettings const& p)
+{
+    f.group("hessian", [&](auto& g) {
+        g.attr("method", std::string("stiffness matrix by forward-mode differentiation of the pair rule; relaxation by "
+                                     "sparse LU of H + shift I with iterative refinement"));
+        g.attr("strain_definition", std::string("bulk: dV/V = -gamma; shear: x += gamma y (as the quasistatic protocols)"));
+        g.attr("residual_tol", double(p.residual_tol));
+        g.scalar("K", h.K, unit::pressure);
+        g.scalar("K_s", h.K_s, unit::pressure);
+        g.scalar("mu", h.mu, unit::pressure);
+        g.scalar("mu_s", h.mu_s, unit::pressure);
+        g.scalar("K_affine", h.K_affine, unit::pressure);
+        g.scalar("K_s_affine", h.K_s_affine, unit::pressure);
+        g.scalar("mu_affine", h.mu_affine, unit::pressure);
+        g.scalar("mu_s_affine", h.mu_s_affine, unit::pressure);
+        g.scalar("p", h.p, unit::pressure);
+        g.scalar("p_s", h.p_s, unit::pressure);
+        g.scalar("sigma", h.sigma, unit::pressure);
+        g.scalar("sigma_s", h.sigma_s, unit::pressure);
+        g.scalar("residual_bulk", h.residual_bulk, unit::none);
+        g.scalar("residual_shear", h.residual_shear, unit::none);
+        g.scalar("asymmetry", h.asymmetry, unit::none);
+        g.scalar("shift", h.shift, unit::none);
+        g.scalar("dofs", h.dofs, unit::none);
+        g.scalar("nonzeros", h.nonzeros, unit::none);
+        g.scalar("N_c", h.contacts, unit::none);
+        g.scalar("status", int(h.start.status), unit::none);
+        g.attr("status_codes", std::string("0 converged, 1 unjammed, 2 not_converged, 3 stalled, 4 diverged"));
+        g.scalar("fire_steps", h.start.fire_steps, unit::none);
+        g.scalar("residual_force", h.residual_force, unit::none);
+        g.scalar("residual_torque", h.residual_torque, unit::none);
+        g.scalar("z", h.start.z, unit::none);
+        g.scalar("dz", h.start.dz, unit::none);
+        g.scalar("wall_seconds", h.solve_seconds, unit::wall_time);
+    });
+}
+
 // Where a response written by `sc_jam --from` came from (attributes of /response).
 struct ResponseSource
 {
@@ -312,6 +351,8 @@ void response(Sink& f, Response const& r, ProtocolSettings const& p, ResponseSou
         g.attr("wall_seconds", double(r.wall_seconds));
         for (auto const& s : r.series)
             series(g, s, p);
+        if (r.has_hessian)
+            hessian(g, r.hessian, p);
         if (source)
         {
             g.attr("from", source->from);

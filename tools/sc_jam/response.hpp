@@ -12,9 +12,21 @@
 namespace scjam
 {
 
+// protocol.run: the quasistatic protocols in their order, and the linear response from the
+// Hessian (docs/linear_response.md); iterating gives the quasistatic ones.
+struct ProtocolList
+{
+    std::vector<scpack::box::Deformation> quasistatic;
+    bool hessian = false;
+
+    bool empty() const { return quasistatic.empty() && !hessian; }
+    auto begin() const { return quasistatic.begin(); }
+    auto end() const { return quasistatic.end(); }
+};
+
 struct ProtocolSettings
 {
-    std::vector<scpack::box::Deformation> run; // empty: jam only
+    ProtocolList run; // empty: jam only
     int steps = 8;
     double dgamma = 1e-5;
     // > 0: the strain per step follows the packing, dgamma = min(protocol.dgamma,
@@ -26,9 +38,36 @@ struct ProtocolSettings
     long long max_steps_per_step = 100000;
 };
 
+// Where the linear response is taken: the packing minimised with the response tolerances (the
+// quasistatic series' step 0), with its contacts; the moduli themselves are computed by the
+// front end (response_io.hpp: Eigen stays out of the backend translation units).
+struct HessianStart
+{
+    scpack::Packing<double> packing;
+    std::vector<scpack::contact::ContactRecord<double>> contacts;
+    scpack::protocol::ResponseStep record; // status, FIRE steps and residuals of that minimisation
+};
+
+// The Hessian's moduli and what they rest on (response/hessian in the file).
+struct HessianRecord
+{
+    double K = 0, K_s = 0, mu = 0, mu_s = 0;
+    double K_affine = 0, K_s_affine = 0, mu_affine = 0, mu_s_affine = 0;
+    double p = 0, p_s = 0, sigma = 0, sigma_s = 0;
+    double residual_bulk = 0, residual_shear = 0, asymmetry = 0, shift = 0;
+    long long dofs = 0, nonzeros = 0, contacts = 0;
+    double solve_seconds = 0;
+    scpack::protocol::ResponseStep start; // FIRE's relaxation before it (the series' step 0)
+    bool converged = false;               // its residuals met protocol.residual_tol: the moduli are trusted
+    double residual_force = 0, residual_torque = 0; // of the configuration the moduli are taken at
+};
+
 struct Response
 {
     std::vector<scpack::protocol::ResponseSeries> series; // in the order of ProtocolSettings::run
+    bool has_hessian = false;
+    HessianStart hessian_start; // filled by the backend when protocol.run has hessian
+    HessianRecord hessian;      // filled by the front end from hessian_start
     double wall_seconds = 0;
     std::string backend_name, device;
     int threads = 0;

@@ -197,6 +197,13 @@ Response respond_policy(Backend backend, Settings const& s,
     scpack::protocol::QuasistaticResponse<M> q(m, rp);
     for (auto kind : s.protocol.run)
         r.series.push_back(q.run(kind));
+    if (s.protocol.run.hessian) // the series' start, bit for bit (minimised here if none ran)
+    {
+        r.has_hessian = true;
+        r.hessian_start.record = q.restore_start();
+        r.hessian_start.packing = m.packing();
+        r.hessian_start.contacts = m.contacts();
+    }
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }

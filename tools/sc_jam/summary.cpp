@@ -37,6 +37,8 @@ long long unconverged_steps(Response const& r)
     long long n = 0;
     for (auto const& s : r.series)
         n += unconverged_steps(s);
+    if (r.has_hessian) // the minimisation the linear response is taken after
+        n += !r.hessian.converged;
     return n;
 }
 
@@ -59,6 +61,25 @@ nlohmann::json response_json(Response const& r)
                                              {"rearranged", f.first_rearranged}, {"unconverged_steps", bad},
                                              {"fire_steps", s.fire_steps}, {"wall_seconds", s.wall_seconds}};
     }
+    if (r.has_hessian)
+    {
+        auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+        HessianRecord const& h = r.hessian;
+        j["hessian"] = {{"K", num(h.K)},
+                        {"K_s", num(h.K_s)},
+                        {"mu", num(h.mu)},
+                        {"mu_s", num(h.mu_s)},
+                        {"K_affine", num(h.K_affine)},
+                        {"mu_affine", num(h.mu_affine)},
+                        {"residual_bulk", num(h.residual_bulk)},
+                        {"residual_shear", num(h.residual_shear)},
+                        {"asymmetry", num(h.asymmetry)},
+                        {"converged", h.converged},
+                        {"fire_status", scpack::minimize::to_string(h.start.status)},
+                        {"fire_steps", h.start.fire_steps},
+                        {"residual_force", num(h.residual_force)},
+                        {"wall_seconds", h.solve_seconds}};
+    }
     return j;
 }
 
@@ -72,6 +93,16 @@ void print_response(Response const& r)
                   << " +- " << fmt(f.modulus_err, 2) << ", " << (bulk ? "K_s " : "mu_s ") << fmt(f.side, 5) << " +- "
                   << fmt(f.side_err, 2) << " (" << f.note << "; R^2 " << fmt(f.r2, 8) << "; " << s.fire_steps
                   << " FIRE steps, " << fmt(s.wall_seconds, 3) << " s)\n";
+    }
+    if (r.has_hessian)
+    {
+        HessianRecord const& h = r.hessian;
+        std::cout << "  hessian: K " << fmt(h.K, 6) << " (affine " << fmt(h.K_affine, 4) << "), K_s " << fmt(h.K_s, 5)
+                  << ", mu " << fmt(h.mu, 6) << " (affine " << fmt(h.mu_affine, 4) << "), mu_s " << fmt(h.mu_s, 5) << " ("
+                  << h.dofs << " dofs; residuals " << fmt(h.residual_bulk, 2) << ", " << fmt(h.residual_shear, 2)
+                  << "; after " << h.start.fire_steps << " FIRE steps, " << scpack::minimize::to_string(h.start.status)
+                  << ": residual " << fmt(h.residual_force, 2) << (h.converged ? "" : ", NOT converged") << "; "
+                  << fmt(h.solve_seconds, 3) << " s)\n";
     }
     if (long long const bad = unconverged_steps(r))
         std::cout << "  warning: " << bad << " protocol step(s) did not converge to protocol.residual_tol; their "

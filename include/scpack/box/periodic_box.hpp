@@ -39,14 +39,15 @@ template <class Real> struct PeriodicBox
     // subtracted (in units of the box vectors), so dr_out = dr - H image.
     SCPACK_INLINE Vec3<Real> min_image(Vec3<Real> dr, Vec3<int>* image = nullptr) const
     {
+        using std::rint; // unqualified: core/dual.hpp's Dual brings its own
         Real const inv = Real(1) / edge;
         // y first: crossing a y face also shifts x by gamma L (the Lees-Edwards offset)
-        Real const ny = std::rint(dr.y * inv);
+        Real const ny = rint(dr.y * inv);
         dr.y -= ny * edge;
         dr.x -= ny * strain * edge;
-        Real const nx = std::rint(dr.x * inv);
+        Real const nx = rint(dr.x * inv);
         dr.x -= nx * edge;
-        Real const nz = std::rint(dr.z * inv);
+        Real const nz = rint(dr.z * inv);
         dr.z -= nz * edge;
         if (image)
             *image = {int(nx), int(ny), int(nz)};

@@ -82,7 +82,8 @@ SCPACK_HD inline bool pair_geometry(int i, int j, Vec3<Real> const* pos, Vec3<Re
         if (c.dist2 >= contact_dist * contact_dist)
             return false;
     }
-    Real const dist = std::sqrt(c.dist2);
+    using std::sqrt; // unqualified: core/dual.hpp's Dual brings its own
+    Real const dist = sqrt(c.dist2);
     Vec3<Real> const n = geometry::contact_normal(c.r, dist, f.ua, f.ub);
     g.dist = dist;
     g.com_sep = f.com_sep();

@@ -64,7 +64,8 @@ SCPACK_HD inline TwoPointWeight<Real> two_point_weight(Vec3<Real> ua, Vec3<Real>
     Real const sin_theta = norm(cross(ua, ub));
     if (sin_theta >= angle) // theta >= sin(theta): no trigonometry in the common case
         return {Real(1), Real(0)};
-    Real const theta = std::atan2(sin_theta, geometry::abs_of(b));
+    using std::atan2; // unqualified here and below: core/dual.hpp's Dual brings its own
+    Real const theta = atan2(sin_theta, geometry::abs_of(b));
     Real const x = theta / angle;
     if (x >= Real(1))
         return {Real(1), Real(0)};
@@ -162,7 +163,8 @@ template <class Real> struct TwoPointResult
 // E = sum k delta^2 / 2 and <delta^2> = 2E / (k N_c) hold for this rule too.
 template <class Real> SCPACK_INLINE Real equivalent_overlap(Real energy, Real k)
 {
-    return std::sqrt(Real(2) * energy / k);
+    using std::sqrt;
+    return sqrt(Real(2) * energy / k);
 }
 
 // r0 = R_a - R_b (the interacting image), ex the exact closest points of the two backbones,
@@ -173,7 +175,8 @@ SCPACK_HD inline TwoPointResult<Real> two_point_interaction(Vec3<Real> r0, Vec3<
                                                             Real d, Real k, Real angle)
 {
     TwoPointResult<Real> out;
-    Real const dist = std::sqrt(ex.dist2);
+    using std::sqrt;
+    Real const dist = sqrt(ex.dist2);
     Vec3<Real> const n = geometry::contact_normal(ex.r, dist, ua, ub);
     Real const delta = d - dist;
     Real const fx = k * delta;

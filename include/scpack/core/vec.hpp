@@ -56,7 +56,12 @@ template <class Real> SCPACK_INLINE Vec3<Real> cross(Vec3<Real> a, Vec3<Real> b)
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <class Real> SCPACK_INLINE Real norm2(Vec3<Real> a) { return dot(a, a); }
-template <class Real> SCPACK_INLINE Real norm(Vec3<Real> a) { return std::sqrt(dot(a, a)); }
+// Unqualified sqrt: a forward-mode Dual (core/dual.hpp) brings its own; for float and double it is std::sqrt.
+template <class Real> SCPACK_INLINE Real norm(Vec3<Real> a)
+{
+    using std::sqrt;
+    return sqrt(dot(a, a));
+}
 
 // Unit quaternion q = (w, x, y, z) = w + x i + y j + z k; rotates body vectors into the lab.
 template <class Real> struct Quat

@@ -133,7 +133,8 @@ SCPACK_HD inline Real exact_weight(Vec3<Real> ui, Real hi, Vec3<Real> uj, Real h
     if (sin_theta >= p.theta_thres)
         return Real(1);
     Real const cos_theta = abs_of(dot(ui, uj));
-    Real const theta = std::atan2(sin_theta, cos_theta); // accurate at small angles, unlike acos
+    using std::atan2; // unqualified: a forward-mode Dual (core/dual.hpp) brings its own
+    Real const theta = atan2(sin_theta, cos_theta); // accurate at small angles, unlike acos
     Real x = theta / p.theta_thres;
     if (x >= Real(1))
         return Real(1);

@@ -140,6 +140,16 @@ template <class M> class QuasistaticResponse
     // The start of every series (minimised with the minimiser's tolerances), after the first run.
     ResponseStep const& start() const { return start_record_; }
 
+    // The minimiser back at that start (minimised now if no series ran yet), its record
+    // returned: the state the linear response (linear_response/) is taken at, the same bits as
+    // every series' step 0.
+    ResponseStep const& restore_start()
+    {
+        prepare();
+        m_.restore(start_, start_state_);
+        return start_record_;
+    }
+
   private:
     void prepare()
     {

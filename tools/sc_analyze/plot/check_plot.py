@@ -60,12 +60,12 @@ def main(argv=None):
         ("pressure", "p_vs_dz"): lambda p: (p["dz"], p["p"]),
         ("f_dz", "f_vs_dz"): lambda p: (p["dz"], p["f"]),
         ("overlap", "alpha"): lambda p: (p["dz"], p["mean_sq_overlap"]),
-        ("moduli", "K"): lambda p: (p["dz"], p["bulk"]["K"]),
-        ("moduli", "mu"): lambda p: (p["dz"], p["shear"]["mu"]),
-        ("moduli", "mu_alpha2"): lambda p: (p["dz"], p["shear"]["mu"] * p["alpha"] ** 2),
+        ("moduli", "K"): lambda p: (p["dz"], p["K_used"]["value"]),
+        ("moduli", "mu"): lambda p: (p["dz"], p["mu_used"]["value"]),
+        ("moduli", "mu_alpha2"): lambda p: (p["dz"], p["mu_used"]["value"] * p["alpha"] ** 2),
     }
-    errs_of = {"K": lambda p: p["bulk"]["K_err"], "mu": lambda p: p["shear"]["mu_err"],
-               "mu_alpha2": lambda p: (p["shear"]["mu_err"] or float("nan")) * p["alpha"] ** 2}
+    errs_of = {"K": lambda p: p["K_used"]["err"], "mu": lambda p: p["mu_used"]["err"],
+               "mu_alpha2": lambda p: (p["mu_used"]["err"] or float("nan")) * p["alpha"] ** 2}
     for fig, series_map in figs.items():
         for series, rec in series_map.items():
             key = (fig, series.split(" ")[0] if fig != "overlap" else "alpha")
@@ -132,7 +132,7 @@ def main(argv=None):
                         errors.append(f"{fig}/{series}: {path} is not a packing of this collapse")
                         continue
                     q = {"overlap": lambda p: p["mean_sq_overlap"], "K_hat_s": lambda p: p["K_hat_s"],
-                         "mu_alpha2": lambda p: p["shear"]["mu"]}[name](p)
+                         "mu_alpha2": lambda p: p["mu_used"]["value"]}[name](p)
                     expect(fig, series, rec["x"][i], p["dz"] * p["alpha"] ** c["a"], f"x of {path}")
                     expect(fig, series, rec["y"][i], q * p["alpha"] ** c["b"], f"y of {path}")
             else:
@@ -148,8 +148,10 @@ def main(argv=None):
         ("pressure", "p_vs_dz"): sum(1 for p in pk if p["p"] > 0 and p["dz"] > 0),
         ("f_dz", "f_vs_dz"): len(pk),
         ("overlap", "alpha"): sum(1 for p in pk if p["dz"] > 0 and p["mean_sq_overlap"] > 0),
-        ("moduli", "K "): sum(1 for p in pk if p.get("bulk") and p["bulk"]["K"] is not None and p["bulk"]["K"] > 0 and p["dz"] > 0),
-        ("moduli", "mu "): sum(1 for p in pk if p.get("shear") and p["shear"]["mu"] is not None and p["shear"]["mu"] > 0 and p["dz"] > 0),
+        ("moduli", "K "): sum(1 for p in pk if p.get("K_used") and p["K_used"]["value"] is not None
+                              and p["K_used"]["value"] > 0 and p["dz"] > 0),
+        ("moduli", "mu "): sum(1 for p in pk if p.get("mu_used") and p["mu_used"]["value"] is not None
+                               and p["mu_used"]["value"] > 0 and p["dz"] > 0),
         ("pressure", "fit"): sum(1 for g in doc["by_alpha"] if g["pressure_power_law"].get("t") is not None),
         ("f_dz", "line"): sum(1 for g in doc["by_alpha"] if g["f0"].get("f0") is not None),
     }

@@ -311,7 +311,9 @@ def fig_overlap(doc, rec, colors, outdir, written):
 def fig_moduli(doc, rec, colors, outdir, written):
     groups = packings_by_alpha(doc)
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
-    panels = [("K", "bulk", "K", 0), ("mu", "shear", "mu", 0), ("mu_alpha2", "shear", "mu", 2)]
+    # the modulus each packing contributes (K_used, mu_used: the quasistatic fit, or the Hessian's
+    # where the series did not converge or was not run; docs/analysis.md)
+    panels = [("K", "K_used", "value", 0), ("mu", "mu_used", "value", 0), ("mu_alpha2", "mu_used", "value", 2)]
     drew_any = False
     for ax, (name, section, key, power) in zip(axes, panels):
         drew = False
@@ -323,7 +325,7 @@ def fig_moduli(doc, rec, colors, outdir, written):
             scale = a**power
             x = [p["dz"] for p in sel]
             y = [p[section][key] * scale for p in sel]
-            err = [_num(p[section].get(key + "_err")) * scale for p in sel]
+            err = [_num(p[section].get("err")) * scale for p in sel]
             _errorbar(ax, x, y, err, colors[a], f"α = {a:g}")
             rec.add("moduli", f"{name} alpha={a:g}", x, y, yerr=err, paths=[p["path"] for p in sel])
             drew = drew_any = True
@@ -333,8 +335,8 @@ def fig_moduli(doc, rec, colors, outdir, written):
             ax.set_yscale("log")
             ax.legend(fontsize=8)
         else:
-            ax.text(0.5, 0.5, f"no fitted {key}", ha="center", va="center", transform=ax.transAxes)
-            rec.note(f"moduli: panel {name} empty (no packing with a fitted {key} > 0 and dz > 0)")
+            ax.text(0.5, 0.5, f"no {name}", ha="center", va="center", transform=ax.transAxes)
+            rec.note(f"moduli: panel {name} empty (no packing with {name} > 0 and dz > 0)")
         ax.set_xlabel(r"$\Delta z$")
         ax.set_ylabel(label)
         ax.set_title(label + r" vs $\Delta z$")
@@ -349,7 +351,7 @@ def fig_moduli(doc, rec, colors, outdir, written):
 COLLAPSES = (
     ("overlap", r"\langle \delta^2 \rangle", lambda p: p.get("mean_sq_overlap")),
     ("K_hat_s", r"\hat K_s", lambda p: p.get("K_hat_s")),
-    ("mu_alpha2", r"\mu", lambda p: (p.get("shear") or {}).get("mu")),
+    ("mu_alpha2", r"\mu", lambda p: (p.get("mu_used") or {}).get("value")),
 )
 
 
