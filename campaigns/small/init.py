@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Create the state points of the small scpack campaign (one signac job each).
 
-    python init.py            # the small campaign on pressure ladders: alpha 4, 6, 10; 2 seeds; N ~ 1000
+    python init.py            # the small campaign on pressure ladders: alpha 4, 6, 10; 2 seeds; N ~ 1000;
+                              # the linear response (hessian) at every rung
+    python init.py --protocol bulk,shear,hessian --backend cuda   # the same with the quasistatic
+                              # protocols too, or on a GPU machine
     python init.py --fixed-phi   # the earlier campaign: alpha 4, 6, 10; 3 phi each; 2 seeds
     python init.py --tiny     # a CI-sized campaign (alpha 2 and 4, N 256-384, 3 phi, one seed), < 1 min
     python init.py --list     # print the state points, create nothing
@@ -58,9 +61,13 @@ LADDER = {
     10.0: (1100, 2.2, 0.50, "3e-3:1e-6:2"),
 }
 LADDER_DGAMMA_REL = 1e-2  # protocol.dgamma_rel: the strain step follows p / K_aff (docs/moduli.md)
+# The response at every rung: the linear response (docs/linear_response.md), one sparse solve
+# per rung; the quasistatic protocols' steps stop converging near jamming (issue 24's
+# measurements: 100,000-step caps from p ~ 3e-4 on). --protocol bulk,shear,hessian adds them.
+LADDER_PROTOCOL = "hessian"
 
 
-def statepoints(tiny, rule=scpack_flow.rule_keys(RULE), fixed_phi=False):
+def statepoints(tiny, rule=scpack_flow.rule_keys(RULE), fixed_phi=False, protocol=LADDER_PROTOCOL, backend="omp"):
     if not tiny and not fixed_phi:
         points = []
         for alpha, (N, min_box, phi, ladder) in LADDER.items():
@@ -68,8 +75,8 @@ def statepoints(tiny, rule=scpack_flow.rule_keys(RULE), fixed_phi=False):
             assert scpack_flow.min_image_ok(alpha, phi, N), ("minimum image", alpha, phi, N)
             for seed in SMALL_SEEDS:
                 points.append(scpack_flow.make_statepoint(alpha=alpha, phi=phi, seed=seed, N=N,
-                                                          min_box_over_length=min_box, backend="omp",
-                                                          protocol="bulk,shear", ladder=ladder,
+                                                          min_box_over_length=min_box, backend=backend,
+                                                          protocol=protocol, ladder=ladder,
                                                           dgamma_rel=LADDER_DGAMMA_REL, **rule))
         return points
     table, seeds = (TINY, TINY_SEEDS) if tiny else (SMALL, SMALL_SEEDS)
@@ -93,8 +100,11 @@ def main():
     scpack_flow.add_rule_argument(ap, RULE)
     ap.add_argument("--fixed-phi", action="store_true", help="the earlier campaign at fixed phi (3 per alpha)")
     ap.add_argument("--list", action="store_true", help="print the state points and create nothing")
+    ap.add_argument("--protocol", default=LADDER_PROTOCOL,
+                    help=f"the ladders' protocols at every rung (default {LADDER_PROTOCOL}; e.g. bulk,shear,hessian)")
+    ap.add_argument("--backend", default="omp", help="the ladders' sc_jam backend (omp; cuda on a GPU machine)")
     args = ap.parse_args()
-    points = statepoints(args.tiny, scpack_flow.rule_keys(args.rule), args.fixed_phi)
+    points = statepoints(args.tiny, scpack_flow.rule_keys(args.rule), args.fixed_phi, args.protocol, args.backend)
     if args.list:
         for sp in points:
             print(sp)
