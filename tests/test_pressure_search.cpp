@@ -65,6 +65,36 @@ TEST_CASE("pressure search with collapsing decompressions: every rung reached, n
     }
 }
 
+TEST_CASE("pressure search across a jump of p: the rung ends as a jump holding the minimum above, the ladder goes on",
+          "[pressure_search]")
+{
+    // K = 1, phi_J = 0.6; below phi 0.6002 the minimum falls onto phi_J = 0.60019: p jumps from
+    // 2e-4 to 1e-5 there, so no minimum has p = 5e-5
+    FakeMinimizer m(0.7, 0.6);
+    m.jump_at = 0.6002, m.jump_to = 0.60019;
+    protocol::PressureTargetParams pp;
+    protocol::PressureTarget<FakeMinimizer> s(m, pp);
+    REQUIRE(s.reach(1e-3).reached);
+    auto const r = s.reach(5e-5);
+    INFO(r.message << ", " << r.trials.size() << " trials");
+    CHECK(!r.reached);
+    CHECK(r.jump);
+    CHECK(r.message.find("jumps") != std::string::npos);
+    // held: the minimum just above the target, within min_bracket of the jump in phi
+    CHECK(m.phi() >= 0.6002);
+    CHECK(m.phi() <= 0.6002 * (1 + 2 * pp.min_bracket));
+    CHECK(held_p(m) == Approx(m.K * (m.phi() - 0.6)).epsilon(1e-9));
+    CHECK(r.trials.back().p == Approx(held_p(m)).epsilon(1e-9));
+    // each closer minimum above restarts the bracket (bounds count per base: path dependence),
+    // so the bisection down to min_bracket takes most of max_trials (measured: 36 records)
+    CHECK(int(r.trials.size()) <= pp.max_trials);
+    // and the next rung, below the gap, is reached from there
+    auto const next = s.reach(5e-6);
+    INFO(next.message);
+    CHECK(next.reached);
+    CHECK(std::abs(held_p(m) - 5e-6) <= pp.rel_tol * 5e-6);
+}
+
 TEST_CASE("pressure search from an unjammed start compresses to the target", "[pressure_search]")
 {
     FakeMinimizer m(0.55, 0.6); // below phi_J: the start unjams

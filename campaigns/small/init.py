@@ -103,8 +103,12 @@ def main():
     ap.add_argument("--protocol", default=LADDER_PROTOCOL,
                     help=f"the ladders' protocols at every rung (default {LADDER_PROTOCOL}; e.g. bulk,shear,hessian)")
     ap.add_argument("--backend", default="omp", help="the ladders' sc_jam backend (omp; cuda on a GPU machine)")
+    ap.add_argument("--alphas", default=None, help="only these alphas, comma-separated (e.g. 6,10)")
     args = ap.parse_args()
     points = statepoints(args.tiny, scpack_flow.rule_keys(args.rule), args.fixed_phi, args.protocol, args.backend)
+    if args.alphas:
+        keep = {float(a) for a in args.alphas.split(",")}
+        points = [sp for sp in points if sp["alpha"] in keep]
     if args.list:
         for sp in points:
             print(sp)

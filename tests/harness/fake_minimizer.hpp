@@ -21,9 +21,12 @@ struct FakeMinimizer
     struct Contact { double k_n = 1; };
     struct Params { Contact contact; } prm;
     struct Fire { long long step = 0; double energy = 0; };
-    struct State { double phi_j = 0, base_phi = 0; };
+    struct State { double phi_j = 0, base_phi = 0, energy = 0, p = 0; }; // energy, p: restored with the state
 
     double K = 1, c = 1000, collapse = 1e9, shift = 0;
+    // a rearrangement: below phi = jump_at the minimum falls onto the branch phi_J = jump_to
+    // (p jumps down across the gap between the two branches)
+    double jump_at = 0, jump_to = 0;
     scpack::Packing<double> pk;
     State st;
     Fire fs;
@@ -49,8 +52,8 @@ struct FakeMinimizer
     double phi() const { return pk.volume_fraction(); }
     void compress(double dgamma) { pk.box.edge *= std::cbrt(1 - dgamma); }
     scpack::Packing<double> packing() const { return pk; }
-    State resume_state() const { State s = st; s.base_phi = phi(); return s; }
-    void restore(scpack::Packing<double> const& p, State const& s) { pk = p, st = s; }
+    State resume_state() const { State s = st; s.base_phi = phi(); s.energy = fs.energy; s.p = p_now; return s; }
+    void restore(scpack::Packing<double> const& p, State const& s) { pk = p, st = s, fs.energy = s.energy, p_now = s.p; }
 
     scpack::minimize::MinimizeResult minimize(std::function<void(scpack::minimize::Progress const&)> const&,
                                               std::function<void(FakeMinimizer&)> const& check)
@@ -59,6 +62,8 @@ struct FakeMinimizer
         double phi_j = st.phi_j;
         if (std::log(st.base_phi / phi()) > collapse)
             phi_j += shift; // the softer branch
+        if (phi() < jump_at)
+            phi_j = std::max(phi_j, jump_to);
         double const p_end = std::max(0.0, K * (phi() - phi_j));
         double const e0 = fs.energy > 0 ? fs.energy : c * 1e-2;
         double const e_end = c * p_end * p_end;
@@ -76,12 +81,12 @@ struct FakeMinimizer
             {
                 r.status = end_->first, r.message = end_->second, end_.reset();
                 r.steps = fs.step;
-                st = {phi_j, st.base_phi};
+                st = {phi_j, st.base_phi, 0, 0};
                 return r;
             }
         }
         p_now = p_end;
-        st = {phi_j, phi()};
+        st = {phi_j, phi(), 0, 0};
         r.status = p_end > 0 ? scpack::minimize::Status::converged : scpack::minimize::Status::unjammed;
         r.steps = fs.step;
         return r;

@@ -275,6 +275,7 @@ template <class Sink> void pressure(Sink& f, PressureRung const& rung, PressureS
     };
     f.group("pressure", [&](auto& g) {
         g.attr("reached", r.reached ? 1 : 0);
+        g.attr("jump", r.jump ? 1 : 0); // p jumps across the target: this file holds the minimum just above it
         g.attr("message", r.message);
         g.attr("rel_tol", double(ps.search.rel_tol));
         g.attr("verdict_codes", std::string("0 reached, 1 above, 2 below, 3 unjammed, 4 below_early, 5 unconverged"));

@@ -267,7 +267,7 @@ int main(int argc, char** argv)
             if (live_shown)
                 std::fprintf(stderr, "\n"), live_shown = false;
             rung_summaries.push_back({rung.search, path, 0});
-            if (!rung.search.reached)
+            if (!rung.search.reached && !rung.search.jump)
             {
                 std::ostringstream os;
                 phi_limit = rung.search.message.find("phi_min") != std::string::npos;
@@ -290,6 +290,9 @@ int main(int argc, char** argv)
             ++rungs_written;
             rungs_unconverged += unconverged_steps(rr) > 0;
             rung_summaries.back().unconverged_protocol_steps = unconverged_steps(rr);
+            if (rung.search.jump) // written, and the ladder goes on (stderr also with --quiet: it is a warning)
+                std::fprintf(stderr, "sc_jam: warning: rung %d (target %.4g): %s; %s holds that minimum\n", rung.index,
+                             rung.search.target, rung.search.message.c_str(), path.c_str());
             if (!quiet) // stderr: also with --json, whose summary goes to stdout (a log of the ladder)
             {
                 auto const& t = rung.search.trials.back();

@@ -126,7 +126,7 @@ Outcome run_policy(Backend backend, Settings const& s, scpack::minimize::Minimiz
         out.wall_seconds_total = wall_before + std::chrono::duration<double>(clock::now() - t0).count();
         if (hooks.rung)
             hooks.rung(out, rung);
-        if (!rung.search.reached)
+        if (!rung.search.reached && !rung.search.jump) // a jump: the rung holds the minimum above its target
             break;
     }
     return out;

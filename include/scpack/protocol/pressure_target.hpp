@@ -123,6 +123,20 @@ template <class M> class PressureTarget
                 break;
             }
         }
+        if (jump_)
+        {
+            // hold the minimum just above the target, and record it as the last trial
+            jump_ = false;
+            Minimum const* h = hi();
+            if (h && h->has_state)
+            {
+                restore(*h);
+                res.jump = true;
+                res.trials.push_back(h->trial);
+                res.trials.back().steps = 0;
+                last_ = h->result;
+            }
+        }
         res.reached = !res.trials.empty() && res.trials.back().verdict == TrialVerdict::reached;
         if (res.reached)
             res.message = "p within the tolerance of the target";
@@ -142,6 +156,7 @@ template <class M> class PressureTarget
         bool has_state = false;
         decltype(std::declval<M&>().packing()) packing{};
         decltype(std::declval<M&>().resume_state()) state{};
+        minimize::MinimizeResult result{}; // its minimisation's record
     };
     // A phi where the minimum's p is known to be below `p_bound` (0: unjammed).
     struct Below
@@ -206,7 +221,7 @@ template <class M> class PressureTarget
         t.status = last_.status;
         t.verdict = early ? TrialVerdict::below_early : judge(t);
         if (t.status == minimize::Status::converged && t.p > 0)
-            minima_.push_back({t, next_id_++, base_id, true, packing, m_.resume_state()});
+            minima_.push_back({t, next_id_++, base_id, true, packing, m_.resume_state(), last_});
         else if (t.verdict == TrialVerdict::unjammed || t.verdict == TrialVerdict::below_early)
             belows_.push_back({t.phi, t.verdict == TrialVerdict::unjammed ? 0.0 : target_, base_id});
         return t;
@@ -343,11 +358,15 @@ template <class M> class PressureTarget
             if (lo)
             {
                 double const l = lo->phi, w = hp - l;
-                if (!(w > 1e-12 * hp))
+                if (!(w > prm_.min_bracket * hp))
                 {
                     std::ostringstream os;
-                    os << "the bracket [" << l << ", " << hp << "] in phi closed without a minimum within the tolerance";
+                    os.precision(8);
+                    os << "p jumps across the target: from " << lo->p << " at phi " << l << " to " << h->trial.p
+                       << " at phi " << hp << " (a bracket of " << w / hp << " relative, below min_bracket), a "
+                       << "rearrangement; held: the minimum above the target";
                     why = os.str();
+                    jump_ = true;
                     return std::nullopt;
                 }
                 if (!phi || !(*phi > l + 0.02 * w && *phi < hp - 0.02 * w))
@@ -371,6 +390,7 @@ template <class M> class PressureTarget
     PressureTargetParams prm_;
     std::function<void(M&)> on_check_;
     bool started_ = false;
+    mutable bool jump_ = false; // next_phi (const) found p jumping across the target
     double target_ = 0;
     std::vector<Minimum> minima_; // every converged trial with p > 0, with its state
     std::vector<Below> belows_;   // every trial that unjammed or ended below early

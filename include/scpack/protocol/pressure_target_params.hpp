@@ -19,6 +19,9 @@ struct PressureTargetParams
     double below_energy_factor = 0.1; // the early "below" verdict (header comment), in (0, 1)
     double phi_min = 1e-3;          // no trial below this volume fraction (> 0)
     long long max_steps_per_trial = 2000000; // FIRE step cap of each minimisation (>= 1)
+    // a bracket [phi_lo, phi_hi] narrower than this times phi_hi with no minimum at the target
+    // ends the search as a jump (TargetResult::jump): p is not continuous there
+    double min_bracket = 1e-6;
 
     void validate() const
     {
@@ -30,6 +33,7 @@ struct PressureTargetParams
                        "PressureTarget: below_energy_factor must be in (0, 1)");
         SCPACK_REQUIRE(phi_min > 0, "PressureTarget: phi_min must be > 0");
         SCPACK_REQUIRE(max_steps_per_trial >= 1, "PressureTarget: max_steps_per_trial must be >= 1");
+        SCPACK_REQUIRE(min_bracket > 0 && min_bracket < 0.01, "PressureTarget: min_bracket must be in (0, 0.01)");
     }
 };
 
@@ -71,6 +75,10 @@ struct TargetResult
 {
     double target = 0;
     bool reached = false;
+    // not reached because p jumps across the target: the bracket narrowed to min_bracket with
+    // minima above and below (a rearrangement); the minimiser then holds the minimum just above
+    // the target (the last trial record), a packing a ladder can write and go on from
+    bool jump = false;
     std::string message;
     std::vector<Trial> trials;          // in order; the last is the packing the minimiser holds
     minimize::MinimizeResult last;      // the last trial's minimisation
