@@ -102,7 +102,9 @@ def rows(an):
     # K near jamming: the plateau K_0 ~ alpha^-3 (-2.9); K = 0.0015 dz far above
     k0 = []
     for g in by_alpha:
-        ps = [p for p in packs if round(p["alpha"], 6) == round(g["alpha"], 6) and K_of(p) and p.get("dz") is not None]
+        # K > 0 only: a packing at the edge of its stability (a jump rung) can have K <= 0
+        ps = [p for p in packs if round(p["alpha"], 6) == round(g["alpha"], 6) and (K_of(p) or 0) > 0
+              and p.get("dz") is not None]
         if ps:
             low = min(ps, key=lambda p: p["dz"])
             k0.append((g["alpha"], K_of(low), low["dz"]))
