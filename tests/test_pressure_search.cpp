@@ -85,9 +85,10 @@ TEST_CASE("pressure search across a jump of p: the rung ends as a jump holding t
     CHECK(m.phi() <= 0.6002 * (1 + 2 * pp.min_bracket));
     CHECK(held_p(m) == Approx(m.K * (m.phi() - 0.6)).epsilon(1e-9));
     CHECK(r.trials.back().p == Approx(held_p(m)).epsilon(1e-9));
-    // each closer minimum above restarts the bracket (bounds count per base: path dependence),
-    // so the bisection down to min_bracket takes most of max_trials (measured: 36 records)
-    CHECK(int(r.trials.size()) <= pp.max_trials);
+    // bounds count per base (path dependence), but the states below found from hi's own base
+    // guide the next trial: measured 21 records (36 without that hint, 40 and no end before
+    // min_bracket)
+    CHECK(r.trials.size() <= 24);
     // and the next rung, below the gap, is reached from there
     auto const next = s.reach(5e-6);
     INFO(next.message);

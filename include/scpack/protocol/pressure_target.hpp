@@ -372,8 +372,25 @@ template <class M> class PressureTarget
                 if (!phi || !(*phi > l + 0.02 * w && *phi < hp - 0.02 * w))
                     phi = std::sqrt(l * hp); // geometric bisection
             }
-            else if (!phi || !(*phi < hp))
-                phi = floor_phi;
+            else
+            {
+                if (!phi || !(*phi < hp))
+                    phi = floor_phi;
+                // A state below the target reached from the minimum that `hi` itself was found
+                // from is no bound for `hi` (the path dependence above) but a hint: a prediction
+                // beyond it goes half way to it instead. Without this every closer minimum above
+                // restarted the bracket from afar (GPU, alpha 10, N 1100, target 3e-5: 40 trials
+                // alternating within 1.5e-3 of phi).
+                double hint = 0;
+                for (auto const& x : minima_)
+                    if (x.base == h->base && x.trial.p < target_ && x.trial.phi < hp)
+                        hint = std::max(hint, x.trial.phi);
+                for (auto const& b : belows_)
+                    if (b.base == h->base && b.p_bound <= target_ && b.phi < hp)
+                        hint = std::max(hint, b.phi);
+                if (h->base >= 0 && hint > 0 && *phi < hint)
+                    phi = std::sqrt(hint * hp);
+            }
             phi = std::max(*phi, floor_phi);
         }
         if (*phi < prm_.phi_min)
