@@ -142,6 +142,11 @@ def check(path: str, f: h5py.File):
             if not isinstance(g, h5py.Group):
                 continue
             where = f"response/{kind}"
+            if kind == "hessian":  # the linear response: scalars, no series (docs/linear_response.md)
+                for key, ds in g.items():
+                    if not isinstance(ds, h5py.Dataset) or ds.shape != () or ds.dtype.kind not in "iuf":
+                        fail(f"{where}/{key}", "not a number (the linear response holds scalars)")
+                continue
             if "strain" not in g or not isinstance(g["strain"], h5py.Dataset) or len(g["strain"].shape) != 1:
                 fail(where + "/strain", "missing or not a series (S)")
             steps = g["strain"].shape[0]
