@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scpack/box/deformation.hpp"
+#include "scpack/linear_response/moduli_record.hpp"
 #include "scpack/protocol/quasistatic_response.hpp"
 
 namespace scjam
@@ -51,15 +52,9 @@ struct HessianStart
 // The Hessian's moduli and what they rest on (response/hessian in the file).
 struct HessianRecord
 {
-    double K = 0, K_s = 0, mu = 0, mu_s = 0;
-    double K_affine = 0, K_s_affine = 0, mu_affine = 0, mu_s_affine = 0;
-    double p = 0, p_s = 0, sigma = 0, sigma_s = 0;
-    double residual_bulk = 0, residual_shear = 0, asymmetry = 0, shift = 0;
-    long long dofs = 0, nonzeros = 0, contacts = 0;
-    double solve_seconds = 0;
+    scpack::linear_response::HessianModuli moduli;
     scpack::protocol::ResponseStep start; // FIRE's relaxation before it (the series' step 0)
-    bool converged = false;               // its residuals met protocol.residual_tol: the moduli are trusted
-    double residual_force = 0, residual_torque = 0; // of the configuration the moduli are taken at
+    bool converged() const { return start.status == scpack::minimize::Status::converged; } // moduli trusted
 };
 
 struct Response

@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -23,21 +22,10 @@ void complete_hessian(Response& r, Settings const& s)
 {
     if (!r.has_hessian)
         return;
-    auto const t0 = std::chrono::steady_clock::now();
     HessianStart const& h = r.hessian_start;
-    HessianRecord& o = r.hessian;
-    o.start = h.record;
-    o.residual_force = h.record.residual_force, o.residual_torque = h.record.residual_torque;
-    o.converged = h.record.status == scpack::minimize::Status::converged;
-    auto const m = scpack::linear_response::hessian_moduli(h.packing, h.contacts, s.params.contact);
-    o.K = m.K, o.K_s = m.K_s, o.mu = m.mu, o.mu_s = m.mu_s;
-    o.K_affine = m.K_affine, o.K_s_affine = m.K_s_affine, o.mu_affine = m.mu_affine, o.mu_s_affine = m.mu_s_affine;
-    o.p = m.p, o.p_s = m.p_s, o.sigma = m.sigma, o.sigma_s = m.sigma_s;
-    o.residual_bulk = m.residual_bulk, o.residual_shear = m.residual_shear;
-    o.asymmetry = m.asymmetry, o.shift = m.shift;
-    o.dofs = m.dofs, o.nonzeros = m.nonzeros, o.contacts = m.contacts;
-    o.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.wall_seconds += o.solve_seconds;
+    r.hessian.start = h.record;
+    r.hessian.moduli = scpack::linear_response::hessian_moduli(h.packing, h.contacts, s.params.contact);
+    r.wall_seconds += r.hessian.moduli.seconds;
 }
 
 void write_response(hid_t file, Response const& r, ProtocolSettings const& p)

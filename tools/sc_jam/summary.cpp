@@ -38,7 +38,7 @@ long long unconverged_steps(Response const& r)
     for (auto const& s : r.series)
         n += unconverged_steps(s);
     if (r.has_hessian) // the minimisation the linear response is taken after
-        n += !r.hessian.converged;
+        n += !r.hessian.converged();
     return n;
 }
 
@@ -47,6 +47,7 @@ namespace
 
 nlohmann::json response_json(Response const& r)
 {
+    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     nlohmann::json j = nlohmann::json::object();
     for (auto const& s : r.series)
     {
@@ -54,7 +55,6 @@ nlohmann::json response_json(Response const& r)
         bool const bulk = s.kind == scpack::box::Deformation::bulk;
         std::string const m = bulk ? "K" : "mu";
         long long const bad = unconverged_steps(s);
-        auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
         j[scpack::box::to_string(s.kind)] = {{m, num(f.modulus)},         {m + "_err", num(f.modulus_err)},
                                              {m + "_s", num(f.side)},     {m + "_s_err", num(f.side_err)},
                                              {"r2", num(f.r2)},           {"n_fit", f.n_fit},
@@ -63,8 +63,8 @@ nlohmann::json response_json(Response const& r)
     }
     if (r.has_hessian)
     {
-        auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-        HessianRecord const& h = r.hessian;
+        auto const& h = r.hessian.moduli;
+        auto const& st = r.hessian.start;
         j["hessian"] = {{"K", num(h.K)},
                         {"K_s", num(h.K_s)},
                         {"mu", num(h.mu)},
@@ -74,11 +74,11 @@ nlohmann::json response_json(Response const& r)
                         {"residual_bulk", num(h.residual_bulk)},
                         {"residual_shear", num(h.residual_shear)},
                         {"asymmetry", num(h.asymmetry)},
-                        {"converged", h.converged},
-                        {"fire_status", scpack::minimize::to_string(h.start.status)},
-                        {"fire_steps", h.start.fire_steps},
-                        {"residual_force", num(h.residual_force)},
-                        {"wall_seconds", h.solve_seconds}};
+                        {"converged", r.hessian.converged()},
+                        {"fire_status", scpack::minimize::to_string(st.status)},
+                        {"fire_steps", st.fire_steps},
+                        {"residual_force", num(st.residual_force)},
+                        {"wall_seconds", h.seconds}};
     }
     return j;
 }
@@ -96,13 +96,14 @@ void print_response(Response const& r)
     }
     if (r.has_hessian)
     {
-        HessianRecord const& h = r.hessian;
+        auto const& h = r.hessian.moduli;
+        auto const& st = r.hessian.start;
         std::cout << "  hessian: K " << fmt(h.K, 6) << " (affine " << fmt(h.K_affine, 4) << "), K_s " << fmt(h.K_s, 5)
                   << ", mu " << fmt(h.mu, 6) << " (affine " << fmt(h.mu_affine, 4) << "), mu_s " << fmt(h.mu_s, 5) << " ("
                   << h.dofs << " dofs; residuals " << fmt(h.residual_bulk, 2) << ", " << fmt(h.residual_shear, 2)
-                  << "; after " << h.start.fire_steps << " FIRE steps, " << scpack::minimize::to_string(h.start.status)
-                  << ": residual " << fmt(h.residual_force, 2) << (h.converged ? "" : ", NOT converged") << "; "
-                  << fmt(h.solve_seconds, 3) << " s)\n";
+                  << "; after " << st.fire_steps << " FIRE steps, " << scpack::minimize::to_string(st.status)
+                  << ": residual " << fmt(st.residual_force, 2) << (r.hessian.converged() ? "" : ", NOT converged") << "; "
+                  << fmt(h.seconds, 3) << " s)\n";
     }
     if (long long const bad = unconverged_steps(r))
         std::cout << "  warning: " << bad << " protocol step(s) did not converge to protocol.residual_tol; their "

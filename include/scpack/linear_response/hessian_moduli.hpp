@@ -26,6 +26,7 @@
 #include <Eigen/SparseLU>
 
 #include "scpack/core/error.hpp"
+#include "scpack/linear_response/moduli_record.hpp"
 #include "scpack/linear_response/stiffness.hpp"
 
 namespace scpack::linear_response
@@ -36,21 +37,6 @@ struct RelaxationSolve
     Eigen::VectorXd x;      // dq/dgamma
     double residual = 0;    // |H x - b| / |b| (0 when b = 0)
     int refinements = 0;    // LU solves after the first
-};
-
-struct HessianModuli
-{
-    // the stress observables at the packing (they equal compute_observables' to round-off)
-    double p = 0, p_s = 0, sigma = 0, sigma_s = 0;
-    // the moduli, and their affine parts (the response without relaxation)
-    double K = 0, K_s = 0, mu = 0, mu_s = 0;
-    double K_affine = 0, K_s_affine = 0, mu_affine = 0, mu_s_affine = 0;
-    double residual_bulk = 0, residual_shear = 0; // of the relaxation solves
-    int refinements_bulk = 0, refinements_shear = 0;
-    double asymmetry = 0;   // ||H - H^T|| / ||H||
-    double shift = 0;       // delta
-    long long dofs = 0, nonzeros = 0, contacts = 0;
-    double seconds = 0;     // assembly and solves
 };
 
 // Solve H x = b with the factorisation lu of H + delta I, refining until the residual stops
@@ -92,7 +78,6 @@ inline RelaxationSolve solve_relaxation(Eigen::SparseMatrix<double> const& H,
 
 inline HessianModuli hessian_moduli(StiffnessSystem const& sys)
 {
-    auto const t0 = std::chrono::steady_clock::now();
     HessianModuli m;
     m.p = sys.S[stress_p], m.p_s = sys.S[stress_p_side];
     m.sigma = sys.S[stress_sigma], m.sigma_s = sys.S[stress_sigma_side];
@@ -131,7 +116,6 @@ inline HessianModuli hessian_moduli(StiffnessSystem const& sys)
     m.K_s = m.K_s_affine + sys.dS_dq[stress_p_side].dot(bulk.x);
     m.mu = m.mu_affine + sys.dS_dq[stress_sigma].dot(shear.x);
     m.mu_s = m.mu_s_affine + sys.dS_dq[stress_sigma_side].dot(shear.x);
-    m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return m;
 }
 

@@ -9,19 +9,12 @@
 //   for (double p : {1e-3, 1e-4, 1e-5})
 //       TargetResult r = search.reach(p);   // m now holds the packing at p
 //
-// The search, per target: every trial starts from `hi`, the minimum with p above the target
-// nearest to it, scaled to the trial's phi (Minimizer::compress, dV/V exact). Near jamming the
-// harmonic contact law gives p linear in phi - phi_J, so the next phi is the linear
-// interpolation of p between the bracketing minima `hi` and `lo`, or, while `lo` has p = 0
-// (unjammed), the linear extrapolation through `hi` and the denser minimum of higher p nearest
-// to it, clamped inside the bracket. With `hi` alone it is the step that the affine bulk modulus of
-// `hi` predicts, d ln phi = (p_hi - target) / K_aff (affine_bulk_modulus below): the relaxed
-// modulus is smaller, so this step ends above the target and gives the second point of the
-// line. No step is larger than max_ln_phi_step in ln phi; a prediction outside the bracket is
-// replaced by its geometric midpoint. A trial below jamming need not run to the
-// energy floor: FIRE lowers E, and a minimum at the target has E >= c_hi target^2 where
-// c = E / p^2 of `hi` (c grows towards jamming as contacts are lost), so once E falls below
-// below_energy_factor c_hi target^2 the trial ends as "below" (its p cannot reach the target).
+// The search, per target (the rules and their measurements: docs/pressure_target.md): every
+// trial starts from `hi`, the minimum above the target nearest to it, scaled affinely to the
+// trial's phi; the next phi comes from a line p(phi) (interpolation in a bracket, else the line
+// through `hi` and a denser minimum, else the affine bulk modulus' step), clamped in ln phi and
+// bisected inside a bracket; a trial whose energy falls below what a minimum at the target has
+// ends early as "below"; a bracket narrower than min_bracket is a jump of p (a rearrangement).
 
 #include <algorithm>
 #include <chrono>
@@ -147,23 +140,8 @@ template <class M> class PressureTarget
     }
 
   private:
-    // A converged trial. Its state (for restore) is kept only while it may be a trial's base
-    // (prune): a ladder of many trials at N = 1e6 must not hold a packing per trial.
-    struct Minimum
-    {
-        Trial trial;
-        int id = 0, base = -1; // this minimum's number; that of the minimum its trial started from
-        bool has_state = false;
-        decltype(std::declval<M&>().packing()) packing{};
-        decltype(std::declval<M&>().resume_state()) state{};
-        minimize::MinimizeResult result{}; // its minimisation's record
-    };
-    // A phi where the minimum's p is known to be below `p_bound` (0: unjammed).
-    struct Below
-    {
-        double phi = 0, p_bound = 0;
-        int base = -1; // the minimum the trial started from
-    };
+    using Minimum = SearchMinimum<decltype(std::declval<M&>().packing()), decltype(std::declval<M&>().resume_state())>;
+    using Below = SearchBelow;
 
     bool within(double p) const { return std::abs(p - target_) <= prm_.rel_tol * target_; }
 
@@ -376,11 +354,8 @@ template <class M> class PressureTarget
             {
                 if (!phi || !(*phi < hp))
                     phi = floor_phi;
-                // A state below the target reached from the minimum that `hi` itself was found
-                // from is no bound for `hi` (the path dependence above) but a hint: a prediction
-                // beyond it goes half way to it instead. Without this every closer minimum above
-                // restarted the bracket from afar (GPU, alpha 10, N 1100, target 3e-5: 40 trials
-                // alternating within 1.5e-3 of phi).
+                // states below found from the minimum `hi` came from: no bound for `hi` (path
+                // dependence) but a hint, so a closer `hi` does not restart its bracket from afar
                 double hint = 0;
                 for (auto const& x : minima_)
                     if (x.base == h->base && x.trial.p < target_ && x.trial.phi < hp)

@@ -86,4 +86,24 @@ struct TargetResult
     double wall_seconds = 0;
 };
 
+// The search's memory (protocol/pressure_target.hpp). A converged trial; its state (for
+// restore) is kept only while it may be a trial's base (prune): a ladder of many trials at
+// N = 1e6 must not hold a packing per trial.
+template <class Packing, class State> struct SearchMinimum
+{
+    Trial trial;
+    int id = 0, base = -1; // this minimum's number; that of the minimum its trial started from
+    bool has_state = false;
+    Packing packing{};
+    State state{};
+    minimize::MinimizeResult result{}; // its minimisation's record
+};
+
+// A phi where the minimum's p is known to be below `p_bound` (0: unjammed).
+struct SearchBelow
+{
+    double phi = 0, p_bound = 0;
+    int base = -1; // the minimum the trial started from
+};
+
 } // namespace scpack::protocol
