@@ -40,6 +40,7 @@ set(SCPACK_CORE_TESTS
   test_minimizer_params.cpp
   test_pressure_search.cpp
   test_stiffness.cpp
+  test_spectrum.cpp
 )
 # Tests that run the engine: built once per enabled backend.
 set(SCPACK_BACKEND_TESTS
@@ -52,9 +53,10 @@ set(SCPACK_BACKEND_TESTS
   test_exact_geometry.cpp
   test_response.cpp
   test_pressure_target.cpp
+  test_rule_dispatch.cpp
 )
 # Backend tests that need Eigen (the fits): host compilers only (omp, thrust-omp).
-set(host_only_srcs test_moduli.cpp test_hessian_response.cpp)
+set(host_only_srcs test_moduli.cpp test_hessian_response.cpp test_zero_modes.cpp)
 include(${PROJECT_SOURCE_DIR}/cmake/scpack_eigen.cmake)
 
 foreach(src IN LISTS SCPACK_CORE_TESTS)

@@ -51,8 +51,9 @@ namespace
 using scpack::backends::launchable_v;
 namespace k = scpack::kernels;
 namespace c = scpack::contact;
-static_assert(launchable_v<k::PairForces<double, false, true>> && launchable_v<k::PairForces<double, true, false>> &&
-              launchable_v<k::PairForces<float, false, false, true>>);
+static_assert(launchable_v<k::PairForcesOf<double, false, true, c::LocationRules>> &&
+              launchable_v<k::PairForcesOf<double, true, false, c::LocationRules>> &&
+              launchable_v<k::PairForcesOf<float, false, false, c::TwoPointRule>>);
 static_assert(launchable_v<k::PairForcesOf<double, false, false, c::LocationRules>>);
 static_assert(launchable_v<k::TallyContacts<double>> && launchable_v<k::CombineTally<double>> &&
               launchable_v<k::EnumerateContacts<double>> && launchable_v<k::CountNeighbors> && launchable_v<k::SumLL>);

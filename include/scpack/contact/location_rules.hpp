@@ -18,6 +18,9 @@ struct LocationRules
         return r == R::exact || r == R::linear_theta || r == R::smooth_theta || r == R::lateral_miss;
     }
 
+    // One contact point, so the normal velocity term (c_n > 0) is defined.
+    static constexpr bool damps = true;
+
     // Rods i and j touching at contact distance d: false when they do not.
     template <bool Damped, class Real>
     SCPACK_HD static bool evaluate(ParticleView<Real> const& p, int i, int j, Real d, box::PeriodicBox<Real> const& box,

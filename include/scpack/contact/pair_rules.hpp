@@ -4,9 +4,12 @@
 //   template <bool Damped> static bool evaluate(p, i, j, d_ij, box, params, PairContact& c)
 //                                 the contact as i sees it; false when the rods do not touch
 //   static void describe(params, PairContact& c)   overlap, magnitude, normal for the records
+//   static constexpr bool damps                    whether evaluate<true> (c_n > 0) exists
 // (contact/location_rules.hpp, contact/two_point_rule.hpp). A new near-parallel rule: its file
 // here in contact/ and one entry in PairRules (and its NearParallelRule value, named in
-// geometry/near_parallel_rule_name.hpp: to_string and kNearParallelRules).
+// geometry/near_parallel_rule_name.hpp: to_string and kNearParallelRules). The force pass,
+// the tallies, the contact records and the stiffness matrix all pick their rule through
+// with_pair_rule, so that line is all they need.
 
 #include "scpack/contact/location_rules.hpp"
 #include "scpack/contact/two_point_rule.hpp"

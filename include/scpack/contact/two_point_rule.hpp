@@ -268,11 +268,14 @@ struct TwoPointRule
 {
     static constexpr bool serves(geometry::NearParallelRule r) { return r == geometry::NearParallelRule::two_point; }
 
+    // No single contact point to damp: c_n must be 0 (Minimizer::validate_params).
+    static constexpr bool damps = false;
+
     template <bool Damped, class Real>
     SCPACK_HD static bool evaluate(ParticleView<Real> const& p, int i, int j, Real d, box::PeriodicBox<Real> const& box,
                                    ContactParams<Real> const& prm, PairContact<Real>& c)
     {
-        static_assert(!Damped, "two_point has no damping (Minimizer::validate_params)");
+        static_assert(!Damped, "two_point has no damping (damps = false)");
         return two_point_pair(i, j, p.pos, p.axis, p.half_len, d, box, prm.k_n, prm.near_parallel.two_point_angle, c);
     }
 

@@ -60,9 +60,11 @@ template <class Real> SCPACK_INLINE Real abs_of(Real x) { return x < Real(0) ? -
 template <class Real> SCPACK_INLINE Real min_of(Real a, Real b) { return a < b ? a : b; }
 template <class Real> SCPACK_INLINE Real max_of(Real a, Real b) { return a < b ? b : a; }
 
+// A zero-length segment (a sphere, h = 0) gives h itself, not x == 0: the same value, but a
+// forward-mode Dual (core/dual.hpp) then carries no derivative of a parameter that cannot move.
 template <class Real> SCPACK_INLINE Real clamp_to(Real x, Real h)
 {
-    return x < -h ? -h : (x > h ? h : x);
+    return x < -h ? -h : (x > h ? h : (h > Real(0) ? x : h));
 }
 
 // Squared distance from the point r to the segment s u, s in [-h, h] (|u| = 1).
@@ -87,7 +89,7 @@ SCPACK_HD inline ClosestApproach<Real> closest_points_exact(Vec3<Real> r0, Vec3<
     Real const parallel_eps = Real(64) * Real(sizeof(Real) == 4 ? 1.2e-7 : 2.3e-16);
     Real s = denom > parallel_eps ? clamp_to((b * c2 - c1) / denom, hi) : Real(0);
     Real t = b * s + c2;
-    if (t < -hj || t > hj)
+    if (t < -hj || t > hj || !(hj > Real(0))) // a sphere j: t = 0, and s for it
     {
         t = clamp_to(t, hj);
         s = clamp_to(b * t - c1, hi);

@@ -4,10 +4,7 @@
 // canonical order (contact/pair_geometry.hpp), so f_ji = -f_ij exactly. The loop and the law
 // are contact/'s (contact_visitor.hpp, pair_rules.hpp); this pass sums and stores.
 
-#include <type_traits>
-
 #include "scpack/contact/contact_visitor.hpp"
-#include "scpack/contact/pair_rules.hpp"
 #include "scpack/core/views.hpp"
 #include "scpack/kernels/neighbor_kernels.hpp"
 #include "scpack/kernels/step_state.hpp"
@@ -25,9 +22,10 @@ template <class Real> struct PairPartial
 
 // Damped: whether c_n != 0 (the velocity term is compiled out otherwise).
 // KickAfter: fuse the second half kick (only without damping: damping reads j's velocity).
-// Rule: the pair rule (contact/pair_rules.hpp); it must serve params.near_parallel.rule (the
-// Minimizer picks it). A compile-time choice, so that the kernel of one rule carries no code,
-// and no register use, of another.
+// Rule: the pair rule (contact/pair_rules.hpp) that serves params.near_parallel.rule; the
+// Minimizer picks it through contact::with_pair_rule, so every registered rule reaches this
+// pass. A compile-time choice, so that the kernel of one rule carries no code, and no register
+// use, of another.
 //
 // The functor is "grouped": partial(i, lane, lanes) sums the list entries k = lane, lane +
 // lanes, ...; combine() adds partials; finish() stores the total. A backend may give each rod
@@ -82,11 +80,5 @@ template <class Real, bool Damped, bool KickAfter, class Rule> struct PairForces
 
     SCPACK_HD void operator()(int i) const { finish(i, partial(i, 0, 1)); }
 };
-
-// The Minimizer's spelling: TwoPoint picks two_point's rule, else the rules that move the
-// contact location (contact::with_pair_rule names any registered rule instead).
-template <class Real, bool Damped, bool KickAfter, bool TwoPoint = false>
-using PairForces =
-    PairForcesOf<Real, Damped, KickAfter, std::conditional_t<TwoPoint, contact::TwoPointRule, contact::LocationRules>>;
 
 } // namespace scpack::kernels

@@ -11,6 +11,8 @@
 #include <string>
 
 #include "scpack/contact/harmonic_contact.hpp"
+#include "scpack/contact/pair_rules.hpp"
+#include "scpack/geometry/near_parallel_rule_name.hpp"
 #include "scpack/geometry/spherocylinder.hpp"
 #include "scpack/minimize/fire.hpp"
 #include "scpack/core/param_check.hpp"
@@ -120,14 +122,16 @@ template <class Real, class Policy = Fire<Real>> struct MinimizeParams
             require_param(th >= 0, "contact.theta_thres", np.theta_thres, "must be >= 0");
         double const tp = double(np.two_point_angle);
         if (np.rule == NearParallelRule::two_point)
-        {
             require_param(tp > 0 && tp <= half_pi, "contact.two_point_angle", np.two_point_angle,
                           "must be in (0, pi/2] radians");
-            require_param(!(contact.c_n > 0), "contact.c_n", contact.c_n,
-                          "must be 0 with near_parallel_rule two_point (no single contact point to damp)");
-        }
         else
             require_param(tp >= 0, "contact.two_point_angle", np.two_point_angle, "must be >= 0");
+        bool damps = false;
+        contact::with_pair_rule(np.rule, [&](auto rule) { damps = decltype(rule)::damps; });
+        if (!damps)
+            require_param(!(contact.c_n > 0), "contact.c_n", contact.c_n,
+                          "must be 0 with near_parallel_rule " + std::string(geometry::to_string(np.rule)) +
+                              " (no single contact point to damp)");
     }
 };
 

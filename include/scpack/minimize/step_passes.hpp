@@ -13,6 +13,7 @@
 #include <cstddef>
 
 #include "scpack/box/periodic_box.hpp"
+#include "scpack/contact/pair_rules.hpp"
 #include "scpack/kernels/contact_tally.hpp"
 #include "scpack/kernels/integrate.hpp"
 #include "scpack/kernels/neighbor_kernels.hpp"
@@ -36,14 +37,27 @@ template <class Backend, class Real, class Policy> struct StepPasses
     StepSums<Real>* sums;  // device
 
     bool damped() const { return prm.contact.c_n > 0; }
-    bool two_point() const { return prm.contact.near_parallel.rule == geometry::NearParallelRule::two_point; }
 
     void build_neighbors() const { list.build(be, rods.view(be)); }
 
-    template <bool Damped, bool Kick, bool TwoPoint = false>
-    kernels::PairForces<Real, Damped, Kick, TwoPoint> pair_forces() const
+    template <class Rule, bool Damped, bool Kick> kernels::PairForcesOf<Real, Damped, Kick, Rule> pair_forces() const
     {
         return {rods.view(be), list.view(be), box, prm.contact, fire, Real(1) / prm.mass, list.epilogue(be)};
+    }
+
+    // launch(pass) with the force pass of the registered rule that serves the config's
+    // near-parallel rule (contact/pair_rules.hpp), damped when c_n > 0 (validate_params refuses
+    // c_n > 0 for a rule that does not damp, so that kernel is never built). Kick: fuse the
+    // second half kick (undamped only).
+    template <bool Kick, class Launch> void with_pair_forces(Launch&& launch) const
+    {
+        contact::with_pair_rule(prm.contact.near_parallel.rule, [&](auto rule) {
+            using Rule = decltype(rule);
+            if constexpr (Rule::damps && !Kick)
+                if (damped())
+                    return launch(pair_forces<Rule, true, false>());
+            launch(pair_forces<Rule, false, Kick>());
+        });
     }
 
     kernels::Drift<Real> drift() const
@@ -68,17 +82,13 @@ template <class Backend, class Real, class Policy> struct StepPasses
         be.run_if(list.flags(be), int(REBUILD_NEEDED), [this] { build_neighbors(); });
         if (!damped()) // forces with the kick, then the step's sums and decision
         {
-            auto forces_then_decide = [&](auto const& pass) {
+            with_pair_forces<true>([&](auto const& pass) {
                 be.for_each_grouped_reduce_then(n, pass, step_terms(), StepSums<Real>{}, CombineStepSums<Real>{}, sums,
                                                 decide());
-            };
-            if (two_point())
-                forces_then_decide(pair_forces<false, true, true>());
-            else
-                forces_then_decide(pair_forces<false, true>());
+            });
             return;
         }
-        be.for_each_grouped(n, pair_forces<true, false>());
+        with_pair_forces<false>([&](auto const& pass) { be.for_each_grouped(n, pass); });
         be.for_each(n, kernels::Kick<Real>{rods.view(be), fire, Real(1) / prm.mass});
         be.transform_reduce_then(n, step_terms(), StepSums<Real>{}, CombineStepSums<Real>{}, sums, decide());
     }
@@ -89,12 +99,7 @@ template <class Backend, class Real, class Policy> struct StepPasses
     {
         std::size_t const n = rods.size();
         build_neighbors();
-        if (damped())
-            be.for_each_grouped(n, pair_forces<true, false>());
-        else if (two_point())
-            be.for_each_grouped(n, pair_forces<false, false, true>());
-        else
-            be.for_each_grouped(n, pair_forces<false, false>());
+        with_pair_forces<false>([&](auto const& pass) { be.for_each_grouped(n, pass); });
         be.for_each(1, list.finish(be));
     }
 
