@@ -104,7 +104,7 @@ TEST_CASE("spectrum: a rod turning on a sphere at its end, the moment of inertia
                 continue;
             ++stiff;
             double best = 1e300;
-            for (Eigen::Index m = 0; m < sp.omega2.size(); ++m)
+            for (std::size_t m = 0; m < sp.omega2.size(); ++m)
                 best = std::min(best, std::abs(sp.omega2[m] - w2));
             INFO("closed form " << w2 << ", overlap " << overlap);
             CHECK(best < 20 * overlap);
@@ -112,7 +112,7 @@ TEST_CASE("spectrum: a rod turning on a sphere at its end, the moment of inertia
         CHECK(stiff == 2); // two contacts: rank 2
         // the rest are pre-stress modes, O(f)
         int soft = 0;
-        for (Eigen::Index m = 0; m < sp.omega2.size(); ++m)
+        for (std::size_t m = 0; m < sp.omega2.size(); ++m)
             soft += std::abs(sp.omega2[m]) < 20 * overlap;
         CHECK(soft == 15 - 2);
     }

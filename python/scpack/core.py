@@ -136,7 +136,8 @@ def respond(packing, protocols=("bulk", "shear"), config=None, threads: int | No
     """The quasistatic protocols on a packing, as ``sc_jam --from PACKING --protocol ...``.
 
     packing: a `Packing` from `jam`, one from `scpack.load`, or the path of a packing file;
-    protocols: "bulk", "shear", both (None: the config's protocol.run); config: a dict (or a
+    protocols: "bulk", "shear", "hessian", "spectrum", a list of them (None: the config's
+    protocol.run); config: a dict (or a
     JSON file's path) with protocol, output and execution sections only, over the packing's
     stored config; threads as for `jam`. Returns a copy of the packing with ``response`` (the
     series and their fits); its ``save(path)`` writes what sc_jam --from writes.

@@ -246,6 +246,15 @@ class Packing:
         return out
 
 
+    def spectrum(self) -> dict:
+        """The vibrational modes of ``response/spectrum`` (``--protocol spectrum``): ``omega2``
+        (ascending, 5 per rod), ``weight_sliding``, ``weight_transverse``, ``weight_rotation``
+        (numpy arrays, one value per mode), and the zero-mode count beside its prediction
+        (docs/linear_response.md, "Spectrum"); empty without one."""
+        s = None if self.response is None else self.response.get("spectrum")
+        return dict(s.items()) if isinstance(s, Record) else {}
+
+
 def _json_of(config: Record | None, key: str):
     if config is None or not isinstance(config.get(key), str):  # load checks only /config/resolved
         return None

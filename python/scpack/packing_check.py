@@ -142,6 +142,21 @@ def check(path: str, f: h5py.File):
             if not isinstance(g, h5py.Group):
                 continue
             where = f"response/{kind}"
+            if kind == "spectrum":  # the vibrational modes: per-mode columns, and scalars
+                modes = 5 * n
+                for key, ds in g.items():
+                    if not isinstance(ds, h5py.Dataset) or ds.dtype.kind not in "iuf":
+                        fail(f"{where}/{key}", "not numbers")
+                    if key == "omega2" or key.startswith("weight_"):
+                        if ds.shape != (modes,):
+                            fail(f"{where}/{key}", f"shape {ds.shape}, expected ({modes},) (5 per rod)")
+                        if not np.isfinite(ds[()]).all():
+                            fail(f"{where}/{key}", "non-finite value")
+                    elif ds.shape != ():
+                        fail(f"{where}/{key}", "not a number")
+                if "omega2" not in g:
+                    fail(where + "/omega2", "missing")
+                continue
             if kind == "hessian":  # the linear response: scalars, no series (docs/linear_response.md)
                 for key, ds in g.items():
                     if not isinstance(ds, h5py.Dataset) or ds.shape != () or ds.dtype.kind not in "iuf":

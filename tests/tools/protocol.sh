@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # sc_jam's quasistatic protocols end to end: jam + bulk,shear in one run; --from on the written
 # packing gives the same series and fits bit for bit (same backend and threads) and leaves the
-# input untouched; bad --from inputs exit 2 with a message naming the file and write nothing.
+# input untouched; the linear response and the spectrum from the same start; bad --from inputs
+# exit 2 with a message naming the file and write nothing.
 set -u
 sc_jam=$1 work=$2
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
@@ -58,6 +59,27 @@ awk -v k="$(val hes.h5 /response/hessian/K)" -v kq="$(val jam.h5 /response/bulk/
   exit !ok }' || fail "hessian moduli against the quasistatic fits"
 expect_bad_twice() { "$sc_jam" --from jam.h5 --protocol hessian,hessian -o twice.h5 -t 1 > /dev/null 2> twice.err; }
 expect_bad_twice; [[ $? -eq 2 ]] && grep -q "hessian given twice" twice.err && [[ ! -e twice.h5 ]] || fail "hessian,hessian: $(cat twice.err)"
+
+# the spectrum (docs/linear_response.md, "Spectrum"): beside hessian at the same start, the
+# Hessian's numbers unchanged by it; 5 modes per rod; on this packing (no rattlers, no rod
+# without an end contact) the zero modes are the 3 translations, as the geometry predicts.
+"$sc_jam" --from jam.h5 --protocol hessian,spectrum -o spec.h5 -t 1 > spec.txt 2>&1 || fail "hessian,spectrum exit $? ($(cat spec.txt))"
+grep -q "spectrum: 640 modes, 3 zero (predicted 3" spec.txt || fail "summary's spectrum line: $(grep spectrum spec.txt)"
+for d in omega2 weight_sliding weight_transverse weight_rotation zero_modes predicted_zero_modes negative_modes status; do
+  h5ls "spec.h5/response/spectrum/$d" > /dev/null 2>&1 || fail "spec.h5 lacks /response/spectrum/$d"
+done
+h5ls spec.h5/response/spectrum/omega2 | grep -q "{640}" || fail "omega2 is not 5 N = 640 long: $(h5ls spec.h5/response/spectrum/omega2)"
+for d in K K_s mu mu_s residual_bulk fire_steps; do
+  h5diff hes.h5 spec.h5 "/response/hessian/$d" "/response/hessian/$d" > /dev/null || fail "/response/hessian/$d differs with the spectrum beside it"
+done
+[[ "$(val spec.h5 /response/spectrum/zero_modes)" == "$(val spec.h5 /response/spectrum/predicted_zero_modes)" ]] ||
+  fail "zero modes $(val spec.h5 /response/spectrum/zero_modes) against predicted $(val spec.h5 /response/spectrum/predicted_zero_modes)"
+"$sc_jam" --from jam.h5 --protocol spectrum,spectrum -o twice.h5 -t 1 > /dev/null 2> twice.err
+[[ $? -eq 2 ]] && grep -q "spectrum given twice" twice.err && [[ ! -e twice.h5 ]] || fail "spectrum,spectrum: $(cat twice.err)"
+printf '{"scene":{"n":5000,"alpha":2,"large_fraction":0,"phi":0.75}}' > big.json
+"$sc_jam" big.json --protocol spectrum -o big.h5 -t 1 > /dev/null 2> big.err
+[[ $? -eq 2 ]] && grep -q "protocol.run" big.err && grep -q "above the dense solver" big.err && [[ ! -e big.h5 ]] ||
+  fail "spectrum at N 5000: $(cat big.err)"
 
 # bad input: exit 2, one line naming the cause, nothing written
 expect_bad() { # NAME EXPECTED-SUBSTRING ARGS...

@@ -28,7 +28,7 @@ printf '{"scene":{"n":128,"alpha":2,"large_fraction":0.5,"d_large":1.2,"phi":0.7
 "$sc_jam" cfg.json --output jam.h5 --quiet --threads 1
 "$sc_jam" cfg.json --output jam_response.h5 --protocol bulk,shear --quiet --threads 1
 "$sc_jam" --from jam.h5 --output from.h5 --protocol bulk,shear --quiet --threads 1
-"$sc_jam" --from jam.h5 --output hes.h5 --protocol hessian --quiet --threads 1
+"$sc_jam" --from jam.h5 --output hes.h5 --protocol hessian,spectrum --quiet --threads 1
 printf '{"scene":{"n":128,"alpha":2,"large_fraction":0.5,"d_large":1.2,"phi":0.75,"seed":8}}' > cfg_seed8.json
 "$sc_jam" cfg_seed8.json --output seed8.h5 --quiet --threads 1
 

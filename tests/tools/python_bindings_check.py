@@ -25,7 +25,8 @@ import scpack  # noqa: E402
 
 # names whose values are clocks or the caller, never the physics
 VOLATILE_DATASETS = {"run/wall_seconds", "run/wall_seconds_last_session", "run/steps_per_second",
-                     "response/bulk/wall_seconds", "response/shear/wall_seconds", "response/hessian/wall_seconds"}
+                     "response/bulk/wall_seconds", "response/shear/wall_seconds", "response/hessian/wall_seconds",
+                     "response/spectrum/wall_seconds"}
 VOLATILE_ATTRS = {("provenance", "host"), ("provenance", "date"), ("provenance", "command_line"),
                   ("response", "wall_seconds"), ("response", "command_line")}
 
@@ -202,10 +203,15 @@ equal(from_file, file_tree(save(s, "from.h5")), "respond('jam.h5').save() == sc_
 ok(len(r.response.shear.sigma) == 4 and np.isfinite(r.response.shear.mu) and r.moduli()["K"] > 0,
    f"series and fits: mu {r.response.shear.mu:.4g}, K {r.response.bulk.K:.4g}")
 
-# --- the linear response: respond(protocols="hessian") is sc_jam --from --protocol hessian, and
-# load() reads such a file (its response/hessian holds scalars, not a series)
-h = scpack.respond("jam.h5", protocols="hessian", threads=1)
-equal(file_tree("hes.h5"), record_tree(h.root), "respond('jam.h5', hessian) == sc_jam --from --protocol hessian", least=100)
+# --- the linear response: respond(protocols="hessian,spectrum") is sc_jam --from --protocol
+# hessian,spectrum, and load() reads such a file (response/hessian holds scalars, not a series;
+# response/spectrum a column per mode)
+h = scpack.respond("jam.h5", protocols="hessian,spectrum", threads=1)
+equal(file_tree("hes.h5"), record_tree(h.root), "respond('jam.h5', hessian,spectrum) == sc_jam --from --protocol hessian,spectrum", least=100)
+sp = scpack.load("hes.h5").spectrum()
+ok(len(sp.get("omega2", ())) == 5 * len(h.particles.position) and sp.get("zero_modes") == sp.get("predicted_zero_modes")
+   and np.array_equal(sp["omega2"], h.spectrum()["omega2"]),
+   f"load('hes.h5').spectrum(): {len(sp.get('omega2', ()))} modes, {sp.get('zero_modes')} zero, predicted {sp.get('predicted_zero_modes')}")
 loaded = scpack.load("hes.h5").moduli().get("hessian", {})
 ok(loaded.get("K", 0) > 0 and loaded.get("K") == h.moduli()["hessian"]["K"] and loaded.get("status") == 0,
    f"load('hes.h5').moduli()['hessian']: K {loaded.get('K')}, status {loaded.get('status')}")

@@ -15,6 +15,7 @@
 #include "config_keys.hpp"
 #include "output.hpp" // rung_output_path
 #include "scpack/geometry/spherocylinder.hpp"
+#include "scpack/linear_response/spectrum_record.hpp"
 
 namespace scjam
 {
@@ -68,6 +69,10 @@ void validate_settings(Settings const& s)
         fail("protocol.residual_tol", pr.residual_tol, "must be in [1.5e-8, 1e-2]");
     if (!(pr.dgamma_rel >= 0 && pr.dgamma_rel < 1)) fail("protocol.dgamma_rel", pr.dgamma_rel, "must be in [0, 1)");
     if (pr.max_steps_per_step < 1) fail("protocol.max_steps_per_step", pr.max_steps_per_step, "must be >= 1");
+    if (pr.run.spectrum && sc.n > int(scpack::linear_response::kDenseSpectrumMaxRods))
+        fail("protocol.run", config_detail::protocols_string(pr.run),
+             "spectrum: scene.n = " + std::to_string(sc.n) + " rods is above the dense solver's " +
+                 std::to_string(scpack::linear_response::kDenseSpectrumMaxRods));
     auto const& ps = s.pressure.search;
     if (!(ps.rel_tol > 0 && ps.rel_tol <= 0.5)) fail("pressure.rel_tol", ps.rel_tol, "must be in (0, 0.5]");
     if (ps.max_trials < 1) fail("pressure.max_trials", ps.max_trials, "must be >= 1");

@@ -30,7 +30,7 @@ char const* type_name(Type t)
 }
 
 
-// protocol.run: "bulk", "shear", "hessian", comma-separated, each once ("" none).
+// protocol.run: "bulk", "shear", "hessian", "spectrum", comma-separated, each once ("" none).
 std::string protocols_string(ProtocolList const& v)
 {
     std::string out;
@@ -38,6 +38,8 @@ std::string protocols_string(ProtocolList const& v)
         out += (out.empty() ? "" : ",") + std::string(scpack::box::to_string(d));
     if (v.hessian)
         out += (out.empty() ? "" : ",") + std::string("hessian");
+    if (v.spectrum)
+        out += (out.empty() ? "" : ",") + std::string("spectrum");
     return out;
 }
 
@@ -50,11 +52,12 @@ ProtocolList parse_protocols(std::string const& text, std::string const& field)
     {
         item.erase(0, item.find_first_not_of(" "));
         item.erase(item.find_last_not_of(" ") + 1);
-        if (item == "hessian")
+        if (item == "hessian" || item == "spectrum")
         {
-            if (v.hessian)
-                throw ConfigError(field + " = \"" + text + "\": hessian given twice");
-            v.hessian = true;
+            bool& on = item == "hessian" ? v.hessian : v.spectrum;
+            if (on)
+                throw ConfigError(field + " = \"" + text + "\": " + item + " given twice");
+            on = true;
             continue;
         }
         scpack::box::Deformation d{};
@@ -64,7 +67,7 @@ ProtocolList parse_protocols(std::string const& text, std::string const& field)
             d = scpack::box::Deformation::shear;
         else
             throw ConfigError(field + " = \"" + text + "\": unknown protocol \"" + item +
-                              "\" (known: bulk, shear, hessian)");
+                              "\" (known: bulk, shear, hessian, spectrum)");
         if (std::find(v.quasistatic.begin(), v.quasistatic.end(), d) != v.quasistatic.end())
             throw ConfigError(field + " = \"" + text + "\": " + item + " given twice");
         v.quasistatic.push_back(d);
@@ -312,7 +315,8 @@ std::vector<Key> const& keys()
         // --- protocol (docs/moduli.md) -------------------------------------------------------
         Key{"protocol", "run", Type::string, json(),
             "protocols after the jam, comma-separated: bulk (K, K_s) and/or shear (mu, mu_s), quasistatic; hessian "
-            "(K, K_s, mu, mu_s from the linear response, docs/linear_response.md); empty: none (--protocol overrides)",
+            "(K, K_s, mu, mu_s from the linear response, docs/linear_response.md); spectrum (the vibrational modes and "
+            "the zero-mode count, dense: N <= 4096); empty: none (--protocol overrides)",
             [](Settings& s, json const& v) { s.protocol.run = parse_protocols(v.get<std::string>(), "protocol.run"); },
             [](Settings const& s) { return json(protocols_string(s.protocol.run)); }},
         INT("protocol", "steps", "strain steps per protocol (>= 1)", protocol.steps),

@@ -46,6 +46,7 @@ std::vector<std::string> sections();
 
 // protocol.run's syntax ("bulk,shear"); `field` names it in messages.
 ProtocolList parse_protocols(std::string const& text, std::string const& field);
+std::string protocols_string(ProtocolList const& v); // its inverse
 
 // pressure.targets' syntax (config_keys.cpp); `field` names it in messages.
 std::vector<double> parse_targets(std::string const& text, std::string const& field);

@@ -23,6 +23,7 @@ inline constexpr char const* force = "k_n d";
 inline constexpr char const* torque = "k_n d^2";
 inline constexpr char const* pressure = "k_n / d"; // energy per volume: P, p, sigma, the moduli
 inline constexpr char const* time = "sqrt(m / k_n)";
+inline constexpr char const* frequency_squared = "k_n / m"; // omega^2 of the vibrational modes
 inline constexpr char const* velocity = "d sqrt(k_n / m)";
 inline constexpr char const* angular_momentum = "d^2 sqrt(m k_n)";
 inline constexpr char const* none = "dimensionless"; // pure numbers, counts, indices, codes

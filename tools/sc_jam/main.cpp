@@ -65,7 +65,7 @@ int main(int argc, char** argv)
         app.add_option("--max-steps", max_steps, "step cap (overrides run.max_steps; reaching it: not_converged)");
     app.add_option("--resume", resume, "continue from a checkpoint (its stored config is used)");
     CLI::Option* protocol_opt = app.add_option(
-        "--protocol", protocols, "protocols after the jam: bulk, shear (quasistatic) and/or hessian (linear response), comma-separated (overrides protocol.run)");
+        "--protocol", protocols, "protocols after the jam: bulk, shear (quasistatic), hessian (linear response) and/or spectrum, comma-separated (overrides protocol.run)");
     CLI::Option* targets_opt = app.add_option(
         "--target-p", targets,
         "target pressures after the jam: one (\"1e-4\"), a descending list (\"1e-2,1e-3\") or a ladder "
@@ -171,7 +171,7 @@ int main(int argc, char** argv)
         if (responding)
         {
             if (pc.settings.protocol.run.empty() && pc.settings.pressure.targets.empty())
-                throw ConfigError("--from needs --protocol bulk, shear, hessian or a list of them (or protocol.run), or "
+                throw ConfigError("--from needs --protocol bulk, shear, hessian, spectrum or a list of them (or protocol.run), or "
                                   "--target-p (or pressure.targets)");
             std::error_code ec;
             if (std::filesystem::equivalent(from, pc.settings.output_path, ec))

@@ -8,19 +8,23 @@
 
 #include "scpack/box/deformation.hpp"
 #include "scpack/linear_response/moduli_record.hpp"
+#include "scpack/linear_response/spectrum_record.hpp"
 #include "scpack/protocol/quasistatic_response.hpp"
 
 namespace scjam
 {
 
-// protocol.run: the quasistatic protocols in their order, and the linear response from the
-// Hessian (docs/linear_response.md); iterating gives the quasistatic ones.
+// protocol.run: the quasistatic protocols in their order, the linear response from the
+// Hessian and the spectrum of its dynamical matrix (docs/linear_response.md); iterating gives
+// the quasistatic ones.
 struct ProtocolList
 {
     std::vector<scpack::box::Deformation> quasistatic;
     bool hessian = false;
+    bool spectrum = false;
 
-    bool empty() const { return quasistatic.empty() && !hessian; }
+    bool linear() const { return hessian || spectrum; } // taken at the series' start
+    bool empty() const { return quasistatic.empty() && !linear(); }
     auto begin() const { return quasistatic.begin(); }
     auto end() const { return quasistatic.end(); }
 };
@@ -39,7 +43,7 @@ struct ProtocolSettings
     long long max_steps_per_step = 100000;
 };
 
-// Where the linear response is taken: the packing minimised with the response tolerances (the
+// Where the linear response and the spectrum are taken: the packing minimised with the response tolerances (the
 // quasistatic series' step 0), with its contacts; the moduli themselves are computed by the
 // front end (response_io.hpp: Eigen stays out of the backend translation units).
 struct HessianStart
@@ -60,9 +64,10 @@ struct HessianRecord
 struct Response
 {
     std::vector<scpack::protocol::ResponseSeries> series; // in the order of ProtocolSettings::run
-    bool has_hessian = false;
-    HessianStart hessian_start; // filled by the backend when protocol.run has hessian
+    bool has_hessian = false, has_spectrum = false;
+    HessianStart hessian_start; // filled by the backend when protocol.run has hessian or spectrum
     HessianRecord hessian;      // filled by the front end from hessian_start
+    scpack::linear_response::Spectrum spectrum; // likewise
     double wall_seconds = 0;
     std::string backend_name, device;
     int threads = 0;

@@ -10,6 +10,7 @@
 #include "atomic_file.hpp"
 #include "h5_sink.hpp"
 #include "scpack/linear_response/hessian_moduli.hpp"
+#include "scpack/linear_response/spectrum.hpp"
 
 namespace scjam
 {
@@ -20,12 +21,18 @@ scpack::analysis::ModulusFit fit_series(scpack::protocol::ResponseSeries const& 
 
 void complete_hessian(Response& r, Settings const& s)
 {
-    if (!r.has_hessian)
-        return;
     HessianStart const& h = r.hessian_start;
     r.hessian.start = h.record;
-    r.hessian.moduli = scpack::linear_response::hessian_moduli(h.packing, h.contacts, s.params.contact);
-    r.wall_seconds += r.hessian.moduli.seconds;
+    if (r.has_hessian)
+    {
+        r.hessian.moduli = scpack::linear_response::hessian_moduli(h.packing, h.contacts, s.params.contact);
+        r.wall_seconds += r.hessian.moduli.seconds;
+    }
+    if (r.has_spectrum)
+    {
+        r.spectrum = scpack::linear_response::spectrum(h.packing, h.contacts, s.params.contact, double(s.params.mass));
+        r.wall_seconds += r.spectrum.seconds;
+    }
 }
 
 void write_response(hid_t file, Response const& r, ProtocolSettings const& p)

@@ -17,8 +17,9 @@ namespace scjam
 // K, K_s (bulk) or mu, mu_s (shear) of a series.
 scpack::analysis::ModulusFit fit_series(scpack::protocol::ResponseSeries const& s);
 
-// r.hessian from r.hessian_start where the backend filled it (r.has_hessian): the stiffness
-// matrix and the moduli of linear_response/ under the run's contact law.
+// r.hessian and r.spectrum from r.hessian_start where the backend filled it (r.has_hessian,
+// r.has_spectrum): the stiffness matrix, the moduli and the spectrum of linear_response/ under
+// the run's contact law.
 void complete_hessian(Response& r, Settings const& s);
 
 // Write /response into an open file (a group per protocol).

@@ -1,6 +1,7 @@
 #pragma once
 // The /response part of file_layout.hpp's description of sc_jam's files: a group per
-// quasistatic protocol (its series and fits) and response/hessian (the linear response), with
+// quasistatic protocol (its series and fits), response/hessian (the linear response) and
+// response/spectrum (the vibrational modes), with
 // the same sink interface (file_layout.hpp's header comment).
 
 #include <string>
@@ -104,6 +105,50 @@ template <class Sink> void hessian(Sink& f, HessianRecord const& h, ProtocolSett
     });
 }
 
+// response/spectrum: the vibrational modes of the dynamical matrix at the same configuration
+// as response/hessian (docs/linear_response.md, "Spectrum"), with the zero-mode count and
+// what the contact geometry predicts for it.
+template <class Sink> void spectrum(Sink& f, HessianRecord const& h, scpack::linear_response::Spectrum const& sp)
+{
+    using W = scpack::linear_response::ModeWeights;
+    auto weights = [&](double W::*part) {
+        std::vector<double> v;
+        v.reserve(sp.weights.size());
+        for (auto const& w : sp.weights)
+            v.push_back(w.*part);
+        return column(std::move(v));
+    };
+    f.group("spectrum", [&](auto& g) {
+        g.attr("method", std::string("dense eigenvalues of D = M^-1/2 sym(H) M^-1/2 (5 coordinates per rod: the "
+                                     "centre and two turns normal to the axis; mass m, moment of inertia I_perp)"));
+        g.attr("zero_mode_rule", std::string("|omega2| <= zero_tol max |omega2|; predicted: 3 translations + 5 per "
+                                             "rattler + 2 per sphere with contacts + 1 per rod whose contacts are all "
+                                             "side contacts at their exact location (sliding)"));
+        g.array("omega2", column(sp.omega2), unit::frequency_squared);
+        g.array("weight_sliding", weights(&W::sliding), unit::none);
+        g.array("weight_transverse", weights(&W::transverse), unit::none);
+        g.array("weight_rotation", weights(&W::rotation), unit::none);
+        g.scalar("mass", sp.mass, unit::none);
+        g.scalar("zero_tol", sp.zero_tol, unit::none);
+        g.scalar("zero_threshold", sp.zero_threshold, unit::frequency_squared);
+        g.scalar("zero_modes", sp.zero_modes, unit::none);
+        g.scalar("negative_modes", sp.negative_modes, unit::none);
+        g.scalar("softest_nonzero", sp.softest_nonzero, unit::frequency_squared);
+        g.scalar("predicted_zero_modes", sp.predicted.modes(), unit::none);
+        g.scalar("predicted_sliding", sp.predicted.sliding, unit::none);
+        g.scalar("predicted_rattlers", sp.predicted.rattlers, unit::none);
+        g.scalar("predicted_turning", sp.predicted.turning, unit::none);
+        g.scalar("predicted_in_null_space", sp.predicted_in_null_space, unit::none);
+        g.scalar("asymmetry", sp.asymmetry, unit::none);
+        g.scalar("status", int(h.start.status), unit::none);
+        g.attr("status_codes", std::string("0 converged, 1 unjammed, 2 not_converged, 3 stalled, 4 diverged"));
+        g.scalar("residual_force", h.start.residual_force, unit::none);
+        g.scalar("z", h.start.z, unit::none);
+        g.scalar("dz", h.start.dz, unit::none);
+        g.scalar("wall_seconds", sp.seconds, unit::wall_time);
+    });
+}
+
 // Where a response written by `sc_jam --from` came from (attributes of /response).
 struct ResponseSource
 {
@@ -123,6 +168,8 @@ void response(Sink& f, Response const& r, ProtocolSettings const& p, ResponseSou
             series(g, s, p);
         if (r.has_hessian)
             hessian(g, r.hessian, p);
+        if (r.has_spectrum)
+            spectrum(g, r.hessian, r.spectrum);
         if (source)
         {
             g.attr("from", source->from);

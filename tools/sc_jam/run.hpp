@@ -197,9 +197,10 @@ Response respond_policy(Backend backend, Settings const& s,
     scpack::protocol::QuasistaticResponse<M> q(m, rp);
     for (auto kind : s.protocol.run)
         r.series.push_back(q.run(kind));
-    if (s.protocol.run.hessian) // the series' start, bit for bit (minimised here if none ran)
+    if (s.protocol.run.linear()) // the series' start, bit for bit (minimised here if none ran)
     {
-        r.has_hessian = true;
+        r.has_hessian = s.protocol.run.hessian;
+        r.has_spectrum = s.protocol.run.spectrum;
         r.hessian_start.record = q.restore_start();
         r.hessian_start.packing = m.packing();
         r.hessian_start.contacts = m.contacts();

@@ -37,7 +37,7 @@ long long unconverged_steps(Response const& r)
     long long n = 0;
     for (auto const& s : r.series)
         n += unconverged_steps(s);
-    if (r.has_hessian) // the minimisation the linear response is taken after
+    if (r.has_hessian || r.has_spectrum) // the minimisation the linear response is taken after
         n += !r.hessian.converged();
     return n;
 }
@@ -80,6 +80,21 @@ nlohmann::json response_json(Response const& r)
                         {"residual_force", num(st.residual_force)},
                         {"wall_seconds", h.seconds}};
     }
+    if (r.has_spectrum)
+    {
+        auto const& sp = r.spectrum;
+        j["spectrum"] = {{"dofs", sp.omega2.size()},
+                         {"zero_modes", sp.zero_modes},
+                         {"predicted_zero_modes", sp.predicted.modes()},
+                         {"predicted_sliding", sp.predicted.sliding},
+                         {"predicted_rattlers", sp.predicted.rattlers},
+                         {"predicted_in_null_space", num(sp.predicted_in_null_space)},
+                         {"negative_modes", sp.negative_modes},
+                         {"softest_nonzero", num(sp.softest_nonzero)},
+                         {"omega2_max", num(sp.omega2.empty() ? 0.0 : sp.omega2.back())},
+                         {"converged", r.hessian.converged()},
+                         {"wall_seconds", sp.seconds}};
+    }
     return j;
 }
 
@@ -104,6 +119,19 @@ void print_response(Response const& r)
                   << "; after " << st.fire_steps << " FIRE steps, " << scpack::minimize::to_string(st.status)
                   << ": residual " << fmt(st.residual_force, 2) << (r.hessian.converged() ? "" : ", NOT converged") << "; "
                   << fmt(h.seconds, 3) << " s)\n";
+    }
+    if (r.has_spectrum)
+    {
+        auto const& sp = r.spectrum;
+        std::cout << "  spectrum: " << sp.omega2.size() << " modes, " << sp.zero_modes << " zero (predicted "
+                  << sp.predicted.modes() << ": " << sp.predicted.translations << " + 5 x " << sp.predicted.rattlers << " rattlers + "
+                  << sp.predicted.sliding << " sliding" << (sp.predicted.turning ? " + 2 x " : "")
+                  << (sp.predicted.turning ? std::to_string(sp.predicted.turning) + " spheres" : "") << "), "
+                  << sp.negative_modes << " negative; softest other omega^2 " << fmt(sp.softest_nonzero, 3)
+                  << ", largest " << fmt(sp.omega2.empty() ? 0.0 : sp.omega2.back(), 3) << " ("
+                  << fmt(sp.seconds, 3) << " s)\n";
+        if (sp.zero_modes != sp.predicted.modes())
+            std::cout << "  warning: the zero-mode count differs from the contact geometry's prediction\n";
     }
     if (long long const bad = unconverged_steps(r))
         std::cout << "  warning: " << bad << " protocol step(s) did not converge to protocol.residual_tol; their "

@@ -24,6 +24,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -35,41 +37,12 @@
 #include "scpack/core/error.hpp"
 #include "scpack/geometry/segment_distance.hpp"
 #include "scpack/geometry/spherocylinder.hpp"
+#include "scpack/linear_response/spectrum_record.hpp"
 #include "scpack/linear_response/stiffness.hpp"
 #include "scpack/packing.hpp"
 
 namespace scpack::linear_response
 {
-
-struct ZeroModePrediction
-{
-    long long translations = 0; // of the whole packing: 3 when any rod has a contact
-    long long rattlers = 0;     // rods without contacts, 5 modes each
-    long long sliding = 0;      // rods with a sliding zero mode
-    long long turning = 0;      // spheres with contacts, 2 modes each
-    long long modes() const { return translations + 5 * rattlers + sliding + 2 * turning; }
-};
-
-struct ModeWeights
-{
-    double sliding = 0, transverse = 0, rotation = 0;
-};
-
-struct Spectrum
-{
-    Eigen::VectorXd omega2;           // ascending
-    std::vector<ModeWeights> weights; // per mode, in omega2's order
-    double zero_threshold = 0;        // |omega2| below it counts as zero
-    long long zero_modes = 0;
-    long long negative_modes = 0;     // omega2 below -zero_threshold
-    double softest_nonzero = 0;       // the smallest |omega2| above the threshold (0: none)
-    ZeroModePrediction predicted;
-    // The predicted zero modes against the computed null space (the eigenvectors counted as
-    // zero modes): the smallest fraction of a predicted vector that lies in it (1: all of it).
-    double predicted_in_null_space = 1;
-    double asymmetry = 0; // ||H - H^T||_F / ||H||_F
-    double seconds = 0;
-};
 
 namespace detail
 {
@@ -142,9 +115,14 @@ Spectrum spectrum(Packing<Real> const& packing, std::vector<contact::ContactReco
     if (!(mass > 0))
         throw Error("linear_response::spectrum: mass = " + std::to_string(mass) + ": must be > 0");
     std::size_t const n = packing.size();
+    if (n > kDenseSpectrumMaxRods)
+        throw Error("linear_response::spectrum: N = " + std::to_string(n) + " rods is above the dense solver's " +
+                    std::to_string(kDenseSpectrumMaxRods) + " ((5N)^2 doubles, three times over)");
     Eigen::Index const dofs = Eigen::Index(n) * kDofsPerRod;
     StiffnessSystem const sys = stiffness_system(packing, records, prm);
     Spectrum out;
+    out.mass = mass;
+    out.zero_tol = zero_tol;
     out.asymmetry = asymmetry(sys.H);
 
     // M^-1/2 per coordinate
@@ -161,16 +139,16 @@ Spectrum spectrum(Packing<Real> const& packing, std::vector<contact::ContactReco
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(D);
     if (eig.info() != Eigen::Success)
         throw Error("linear_response::spectrum: the eigensolver did not converge (" + std::to_string(dofs) + " dofs)");
-    out.omega2 = eig.eigenvalues();
+    out.omega2.assign(eig.eigenvalues().data(), eig.eigenvalues().data() + dofs);
     Eigen::MatrixXd const& V = eig.eigenvectors();
 
-    double const largest = out.omega2.size() ? out.omega2.cwiseAbs().maxCoeff() : 0.0;
+    double const largest = dofs ? eig.eigenvalues().cwiseAbs().maxCoeff() : 0.0;
     out.zero_threshold = zero_tol * largest;
     std::vector<Eigen::Index> zero;
     out.softest_nonzero = 0;
     for (Eigen::Index k = 0; k < dofs; ++k)
     {
-        double const w2 = out.omega2[k];
+        double const w2 = out.omega2[std::size_t(k)];
         if (std::abs(w2) <= out.zero_threshold)
             zero.push_back(k);
         else
