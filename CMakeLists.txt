@@ -1,5 +1,12 @@
 cmake_minimum_required(VERSION 3.24)
-project(scpack VERSION 0.1.0 LANGUAGES CXX)
+# The one version number: include/scpack/version.hpp (CHANGELOG.md)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/scpack/version.hpp scpack_version_line
+     REGEX "^#define SCPACK_VERSION_STRING \"[0-9]+\\.[0-9]+\\.[0-9]+\"")
+string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" scpack_version "${scpack_version_line}")
+if(NOT scpack_version)
+  message(FATAL_ERROR "include/scpack/version.hpp: no SCPACK_VERSION_STRING \"X.Y.Z\" line")
+endif()
+project(scpack VERSION ${scpack_version} LANGUAGES CXX)
 
 # Tests and benchmarks are off for consumers; the README's commands switch them on.
 option(SCPACK_ENABLE_TESTS "Build the Catch2 test suite" OFF)

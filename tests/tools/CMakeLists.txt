@@ -20,7 +20,13 @@ add_test(NAME sc_jam_cli
     grep -q '\"status\":\"converged\"' cli_summary.json
     test -f cli.h5
     ! '$<TARGET_FILE:sc_jam>' --no-such-flag 2>/dev/null
-    '$<TARGET_FILE:sc_jam>' --no-such-flag 2>/dev/null || test $? -eq 2")
+    '$<TARGET_FILE:sc_jam>' --no-such-flag 2>/dev/null || test $? -eq 2
+    # thread counts: a negative one and one far above the cores are refused, naming the option
+    ! '$<TARGET_FILE:sc_jam>' cli.json --threads -1 -o t.h5 2> t.err
+    grep -q -- '--threads = -1: must be >= 0' t.err
+    ! '$<TARGET_FILE:sc_jam>' cli.json --threads 65536 -o t.h5 2> t.err
+    grep -q 'execution.threads = 65536: must be at most' t.err
+    test ! -e t.h5")
 
 # the README's config table is the one sc_jam generates from its key table (docs stay true)
 add_test(NAME sc_jam_readme_table
@@ -42,6 +48,10 @@ add_test(NAME sc_jam_protocol
   COMMAND bash ${tools_src}/protocol.sh $<TARGET_FILE:sc_jam> ${work}/protocol)
 
 if(TARGET sc_analyze)
+  add_test(NAME scpack_version
+    COMMAND bash ${tools_src}/version.sh ${scpack_SOURCE_DIR} ${PROJECT_VERSION} $<TARGET_FILE:sc_jam>
+            $<TARGET_FILE:sc_analyze> ${work}/version)
+  set_tests_properties(scpack_version PROPERTIES LABELS tools)
   add_test(NAME sc_jam_pressure
     COMMAND bash ${tools_src}/pressure.sh $<TARGET_FILE:sc_jam> $<TARGET_FILE:sc_analyze> ${work}/pressure)
   set_tests_properties(sc_jam_pressure PROPERTIES LABELS tools TIMEOUT 900) # ~30 s alone here; the sanitizer build is slower

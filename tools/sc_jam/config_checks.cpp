@@ -4,11 +4,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include "atomic_file.hpp"
 #include "backends.hpp"
@@ -61,6 +63,12 @@ void validate_settings(Settings const& s)
         fail("checkpoint.every_seconds", s.checkpoint_every_seconds, "must be >= 0");
     if (!find_backend(s.backend)) fail("execution.backend", s.backend, "unknown backend; available: " + backend_names());
     if (s.threads < 0) fail("execution.threads", s.threads, "must be >= 0");
+    // far above the cores only costs (and libgomp fails or crashes creating tens of thousands)
+    int const max_threads = std::max(64, 8 * int(std::thread::hardware_concurrency()));
+    if (s.threads > max_threads)
+        fail("execution.threads", s.threads,
+             "must be at most " + std::to_string(max_threads) + " (8 times the " +
+                 std::to_string(std::thread::hardware_concurrency()) + " cores here, and at least 64)");
     auto const& pr = s.protocol;
     if (pr.steps < 1) fail("protocol.steps", pr.steps, "must be >= 1");
     if (!(pr.dgamma > 0 && pr.dgamma <= 0.01)) fail("protocol.dgamma", pr.dgamma, "must be in (0, 0.01]");

@@ -2,6 +2,8 @@
 
 #include "config_keys.hpp"
 
+#include <climits>
+#include <limits>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -169,12 +171,26 @@ bool parse_policy(std::string const& s, FirePolicy& p)
 }
 
 
+// An integer key's value in its field's type, refused (naming the key and the value as given)
+// where it does not fit: a plain cast would wrap 2^32 + 512 to 512.
+template <class T> T integer_in_range(json const& v, char const* sec, char const* name)
+{
+    using Limits = std::numeric_limits<T>;
+    bool const huge = v.is_number_unsigned() && v.get<unsigned long long>() > (unsigned long long)LLONG_MAX;
+    long long const x = huge ? 0 : v.get<long long>();
+    if (huge || x < static_cast<long long>(Limits::min()) || x > static_cast<long long>(Limits::max()))
+        throw ConfigError(std::string(sec) + "." + name + " = " + v.dump() + ": out of range (an integer in [" +
+                          std::to_string(static_cast<long long>(Limits::min())) + ", " +
+                          std::to_string(static_cast<long long>(Limits::max())) + "])");
+    return static_cast<T>(x);
+}
+
 #define REAL(SEC, NAME, DOC, FIELD)                                                                              \
     Key{SEC, NAME, Type::real, json(), DOC, [](Settings& s, json const& v) { s.FIELD = v.get<double>(); },       \
         [](Settings const& s) { return json(double(s.FIELD)); }}
 #define INT(SEC, NAME, DOC, FIELD)                                                                               \
     Key{SEC, NAME, Type::integer, json(), DOC,                                                                     \
-        [](Settings& s, json const& v) { s.FIELD = static_cast<decltype(s.FIELD)>(v.get<long long>()); },           \
+        [](Settings& s, json const& v) { s.FIELD = integer_in_range<decltype(s.FIELD)>(v, SEC, NAME); },              \
         [](Settings const& s) { return json(static_cast<long long>(s.FIELD)); }}
 // A field of MinimizeParams that both policies share (FIELD relative to it): set in both.
 #define PREAL(SEC, NAME, DOC, FIELD)                                                                             \
@@ -186,7 +202,8 @@ bool parse_policy(std::string const& s, FirePolicy& p)
 #define PINT(SEC, NAME, DOC, FIELD)                                                                              \
     Key{SEC, NAME, Type::integer, json(), DOC,                                                                     \
         [](Settings& s, json const& v) {                                                                              \
-            s.set_params([&](auto& p) { p.FIELD = static_cast<decltype(p.FIELD)>(v.get<long long>()); });          \
+            auto const x = integer_in_range<decltype(s.params.FIELD)>(v, SEC, NAME);                                 \
+            s.set_params([&](auto& p) { p.FIELD = static_cast<decltype(p.FIELD)>(x); });                             \
         },                                                                                                            \
         [](Settings const& s) { return json(static_cast<long long>(s.params.FIELD)); }}
 

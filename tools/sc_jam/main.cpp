@@ -42,6 +42,7 @@
 #include "signals.hpp"
 #include "summary.hpp"
 #include "scpack/core/error.hpp"
+#include "scpack/version.hpp"
 
 using namespace scjam;
 
@@ -54,10 +55,11 @@ int main(int argc, char** argv)
     int threads = -1;
     long long max_steps = 0;
     bool quiet = false, json_summary = false, print_default = false, print_reference = false;
+    app.set_version_flag("--version", std::string("sc_jam ") + scpack::version);
     app.add_option("config", config_path, "JSON config (missing keys take their defaults)");
     app.add_option("-o,--output", output, "output HDF5 file (overrides output.path)");
     app.add_option("-b,--backend", backend, "backend: " + backend_names() + " (overrides execution.backend)");
-    app.add_option("-t,--threads", threads,
+    CLI::Option* threads_opt = app.add_option("-t,--threads", threads,
                    "OpenMP threads (overrides execution.threads; 0: OMP_NUM_THREADS, else the core count). "
                    "Idle threads spin 1000 rounds, then sleep (GOMP_SPINCOUNT=1000), unless GOMP_SPINCOUNT or "
                    "OMP_WAIT_POLICY is set");
@@ -160,8 +162,12 @@ int main(int argc, char** argv)
             pc.settings.output_path = output;
         if (!backend.empty())
             pc.settings.backend = backend;
-        if (threads >= 0)
+        if (threads_opt->count() > 0)
+        {
+            if (threads < 0)
+                throw ConfigError("--threads = " + std::to_string(threads) + ": must be >= 0");
             pc.settings.threads = threads;
+        }
         if (max_steps_opt->count() > 0)
             pc.settings.set_params([&](auto& p) { p.max_steps = max_steps; });
         if (protocol_opt->count() > 0)
