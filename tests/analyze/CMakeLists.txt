@@ -4,7 +4,7 @@ set(analyze_src ${CMAKE_CURRENT_SOURCE_DIR})
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
 
 # writes the hand-made packing files (fixture_file: sc_jam's layout; planted: the fit inputs)
-add_executable(sc_analyze_fixtures write_fixtures.cpp fixture_file.cpp planted.cpp)
+add_executable(sc_analyze_fixtures write_fixtures.cpp fixture_file.cpp planted.cpp spectra.cpp)
 target_link_libraries(sc_analyze_fixtures PRIVATE sc_analyze_lib)
 # checks an analysis JSON against the planted numbers or a file's own observables
 add_executable(sc_analyze_check check_json.cpp)
@@ -28,7 +28,8 @@ add_test(NAME sc_analyze_planted
     '$<TARGET_FILE:sc_analyze>' fixtures/planted --output planted.json
     '$<TARGET_FILE:sc_analyze_check>' planted planted.json")
 
-# the planted analysis drawn: every figure, the collapse panels from the fitted (a, b), and
+# the planted analysis drawn: every figure, the collapse panels from the fitted (a, b), the
+# density of states and mode weights of the planted packings' model spectra, and
 # check_plot's comparison of every drawn number with the JSON (needs .venv; else skipped)
 set(venv_py ${PROJECT_SOURCE_DIR}/.venv/bin/python)
 add_test(NAME sc_analyze_planted_plot
@@ -37,9 +38,17 @@ add_test(NAME sc_analyze_planted_plot
     '$<TARGET_FILE:sc_analyze>' fixtures/planted --output planted_plot.json --quiet
     rm -rf planted_fig
     '${venv_py}' '${PROJECT_SOURCE_DIR}/tools/sc_analyze/plot/plot_analysis.py' planted_plot.json --plot planted_fig --quiet
-    '${venv_py}' '${PROJECT_SOURCE_DIR}/tools/sc_analyze/plot/check_plot.py' planted_plot.json planted_fig --require phi_alpha,end_fraction,pressure,f_dz,overlap,moduli,collapse")
+    '${venv_py}' '${PROJECT_SOURCE_DIR}/tools/sc_analyze/plot/check_plot.py' planted_plot.json planted_fig --require phi_alpha,end_fraction,pressure,f_dz,overlap,moduli,collapse,dos,mode_weights")
 set_tests_properties(sc_analyze_planted_plot PROPERTIES SKIP_RETURN_CODE 77 FIXTURES_REQUIRED sc_analyze_fixtures
   LABELS tools TIMEOUT 120)
+
+# D(omega), the zero modes and the mode weights against spectrum_check.py's own numpy
+# computation (hand, model and one sc_jam spectrum), and an omega2 of the wrong length
+add_test(NAME sc_analyze_spectrum
+  COMMAND bash ${analyze_src}/spectrum.sh $<TARGET_FILE:sc_jam> $<TARGET_FILE:sc_analyze> ${venv_py} ${work}/fixtures
+          ${work}/spectrum)
+set_tests_properties(sc_analyze_spectrum PROPERTIES SKIP_RETURN_CODE 77 FIXTURES_REQUIRED sc_analyze_fixtures
+  ENVIRONMENT "OMP_NUM_THREADS=1" LABELS tools TIMEOUT 120)
 
 add_test(NAME sc_analyze_bad_input
   COMMAND bash ${analyze_src}/bad_input.sh $<TARGET_FILE:sc_analyze> ${work}/fixtures ${work}/bad)

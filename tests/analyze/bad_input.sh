@@ -36,9 +36,17 @@ expect_bad "wrong shape" "bad_shape.h5: /contacts/force: shape (6, 2), expected 
 expect_bad "non-finite" "nonfinite.h5: /contacts/overlap: non-finite value at element 3" "$fx/bad/nonfinite.h5"
 expect_bad "index out of range" "bad_index.h5: /contacts/i, /contacts/j: contact 5 pairs rods 0 and 8" "$fx/bad/bad_index.h5"
 expect_bad "not converged" "stalled.h5: /run status 'stalled'" "$fx/bad/stalled.h5"
+expect_bad "spectrum: omega2 length" "spectrum_length.h5: /response/spectrum/omega2: length 24, expected 5N = 25 (N = 5 rods)" \
+  "$fx/bad/spectrum_length.h5"
+expect_bad "spectrum: NaN weight" "spectrum_nan.h5: /response/spectrum/weight_rotation: non-finite value at element 7" \
+  "$fx/bad/spectrum_nan.h5"
+expect_bad "spectrum: zero-mode count" "spectrum_count.h5: /response/spectrum/zero_modes: 4, but omega2 has 3 entries" \
+  "$fx/bad/spectrum_count.h5"
+expect_bad "spectrum: weights' sum" "spectrum_weights.h5: /response/spectrum/weight_sliding, weight_transverse, weight_rotation: mode 10: weights sum to 1.1" \
+  "$fx/bad/spectrum_weights.h5"
 
 # each bad file gives exactly one line (the final "no usable packing" line aside)
-for f in truncated.h5 foreign.h5 text.h5 "$fx/bad/checkpoint.h5" "$fx/bad/bad_shape.h5"; do
+for f in truncated.h5 foreign.h5 text.h5 "$fx/bad/checkpoint.h5" "$fx/bad/bad_shape.h5" "$fx/bad/spectrum_length.h5"; do
   "$an" "$f" --output out.json --quiet 2> one.err
   n=$(grep -c -v 'no usable packing' one.err)
   [[ $n -eq 1 ]] || fail "$f: $n stderr lines, expected 1: $(cat one.err)"
@@ -54,11 +62,11 @@ mkdir -p mixed && cp "$fx"/bad/*.h5 truncated.h5 foreign.h5 text.h5 "$good" mixe
 "$an" mixed --output mixed.json > mixed.out 2> mixed.err; rc=$?
 cat mixed.err
 [[ $rc -eq 0 ]] || fail "good among bad: exit $rc, expected 0"
-# hand.h5 and mismatch.h5 (good, but its /observables/z disagrees) are usable: 11 found, 2 used
-grep -q '"found": 11,' mixed.json 2> /dev/null || fail "good among bad: files.found is not 11"
+# hand.h5 and mismatch.h5 (good, but its /observables/z disagrees) are usable: 15 found, 2 used
+grep -q '"found": 15,' mixed.json 2> /dev/null || fail "good among bad: files.found is not 15"
 grep -q '"used": 2' mixed.json 2> /dev/null || fail "good among bad: files.used is not 2"
 n_lines=$(grep -c 'skipped' mixed.err)
-[[ $n_lines -eq 9 ]] || fail "good among bad: $n_lines 'skipped' lines on stderr, expected 9"
+[[ $n_lines -eq 13 ]] || fail "good among bad: $n_lines 'skipped' lines on stderr, expected 13"
 grep -q -F "mismatch.h5: recomputed z = 3 differs from /observables/z" mixed.err || fail "no cross-check warning for mismatch.h5"
 grep -q "packing(s) used" mixed.out || fail "no summary on stdout without --quiet"
 

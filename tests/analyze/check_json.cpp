@@ -5,7 +5,8 @@
 //   hand     the hand packing: every number exactly as worked out by hand
 //   median   alpha from the median l/d when the file has no config
 //   planted  f_0, t, x recovered within 3 of their standard errors (and the errors are small)
-//   e2e      z, f, p equal /observables within 1e-9; K, mu equal /response/{bulk/K, shear/mu}
+//   e2e      z, f, p equal /observables within 1e-9; K, mu equal /response/{bulk/K, shear/mu};
+//            the zero-mode counts equal /response/spectrum's
 
 #include <cmath>
 #include <cstdio>
@@ -166,6 +167,13 @@ void check_e2e(json const& a, std::string const& h5path)
     exactly(p["bulk"], "n_fit", h5::read_scalar<int>(f, "/response/bulk/n_fit"));
     expect(p["cross_check"]["ok"] == true, "cross-check with /observables passes");
     expect(a["warnings"].empty(), "no warnings");
+    json const& s = p["spectrum"];
+    for (char const* k : {"zero_modes", "predicted_zero_modes", "negative_modes"})
+        exactly(s, k, double(h5::read_scalar<long long>(f, std::string("/response/spectrum/") + k)));
+    exactly(s, "modes", 5 * num(p, "N"));
+    expect(s["zero_modes_match"] == (num(s, "zero_modes") == num(s, "predicted_zero_modes")), "zero_modes_match");
+    json const& d = a["density_of_states"];
+    expect(d["groups"].size() == 1 && d["groups"][0]["n_packings"] == 1, "one density-of-states group");
 }
 
 } // namespace

@@ -102,6 +102,32 @@ void write_series(hid_t parent, Series const& s)
     h5::write_scalar(g, m + "_err", 0.0);
 }
 
+void write_spectrum(hid_t parent, Spectrum const& s)
+{
+    Handle g = h5::create_group(parent, "spectrum");
+    h5::write(g, "omega2", s.omega2);
+    h5::write(g, "weight_sliding", s.sliding);
+    h5::write(g, "weight_transverse", s.transverse);
+    h5::write(g, "weight_rotation", s.rotation);
+    h5::write_scalar(g, "zero_modes", s.zero_modes);
+    h5::write_scalar(g, "negative_modes", s.negative_modes);
+    h5::write_scalar(g, "predicted_zero_modes", s.predicted_zero_modes);
+    h5::write_scalar(g, "predicted_sliding", s.predicted_sliding);
+    h5::write_scalar(g, "predicted_rattlers", s.predicted_rattlers);
+    h5::write_scalar(g, "predicted_turning", s.predicted_turning);
+    h5::write_scalar(g, "predicted_in_null_space", s.predicted_in_null_space);
+    h5::write_scalar(g, "zero_threshold", s.zero_threshold);
+    h5::write_scalar(g, "softest_nonzero", s.softest_nonzero);
+    h5::write_scalar(g, "mass", 1.0);
+    h5::write_scalar(g, "zero_tol", 1e-10);
+    h5::write_scalar(g, "asymmetry", 0.0);
+    h5::write_scalar(g, "status", s.status);
+    h5::write_scalar(g, "residual_force", 0.0);
+    h5::write_scalar(g, "z", s.z);
+    h5::write_scalar(g, "dz", s.dz);
+    h5::write_scalar(g, "wall_seconds", 0.0);
+}
+
 } // namespace
 
 Contact axial_contact(int i, int j, int end_i, int end_j, int axis, double F, double r, double lateral_y)
@@ -154,11 +180,13 @@ void write_fixture(std::string const& path, Fixture const& fx)
         h5::write_string(c, "given", "{}");
         h5::write_string(c, "resolved", fx.config_resolved);
     }
-    if (!fx.response.empty())
+    if (!fx.response.empty() || fx.spectrum)
     {
         Handle g = h5::create_group(f, "response");
         for (auto const& s : fx.response)
             write_series(g, s);
+        if (fx.spectrum)
+            write_spectrum(g, *fx.spectrum);
     }
 }
 

@@ -4,6 +4,7 @@
 // /config and optionally /response series. Test fixtures for sc_analyze: the numbers a test
 // expects come from the contacts it chose, and go through sc_analyze's real reader.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,16 @@ struct Series // one /response/<kind> group; stress is p (bulk) or sigma (shear)
     double stored_modulus = 0; // written as K / mu (and _err = 0)
 };
 
+struct Spectrum // /response/spectrum (tools/sc_jam/response_layout.hpp); written as given, unchecked
+{
+    std::vector<double> omega2, sliding, transverse, rotation;
+    long long zero_modes = 0, negative_modes = 0;
+    long long predicted_zero_modes = 0, predicted_sliding = 0, predicted_rattlers = 0, predicted_turning = 0;
+    double zero_threshold = 0, softest_nonzero = 0, predicted_in_null_space = 1;
+    double z = 0, dz = 0;
+    int status = 0;
+};
+
 struct Fixture
 {
     std::vector<double> diam, length; // per rod
@@ -31,6 +42,7 @@ struct Fixture
     std::string status = "converged";
     std::string config_resolved; // empty: no /config group
     std::vector<Series> response;
+    std::optional<Spectrum> spectrum;
     std::string format = "scpack-packing";
     int format_version = 1;
     double observables_z_scale = 1; // != 1 plants a cross-check mismatch in /observables/z

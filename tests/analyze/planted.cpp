@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "scpack/geometry/spherocylinder.hpp"
+#include "spectra.hpp"
 
 namespace planted
 {
@@ -57,6 +58,7 @@ std::vector<std::pair<std::string, fixtures::Fixture>> packings()
                     s->branch.push_back(step == 0 ? 0 : 1), s->broken.push_back(0);
             }
             fx.response = {bulk, shear};
+            fx.spectrum = spectra::model(n_rods, 2.0 * double(n_c) / n_rods, dz);
             fx.config_resolved = R"({"scene": {"alpha": )" + std::to_string(alpha) + "}}";
             char name[64];
             std::snprintf(name, sizeof name, "alpha%g_dz%g.h5", alpha, dz_t);

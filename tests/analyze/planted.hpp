@@ -45,6 +45,9 @@ inline constexpr double C = 1e-4, C_K = 0.05, C_mu = 0.1;
 inline double overlap_master(double u) { return C * std::pow(u, 2.5) / (1 + std::pow(u, 1.5)); }
 inline double bulk_side_master(double u) { return C_K * (1 + u); }
 
+// Every planted packing also has a model spectrum (spectra.hpp) at its dz, for the density of
+// states and its figures.
+
 // (file name, fixture) for every planted packing.
 std::vector<std::pair<std::string, fixtures::Fixture>> packings();
 

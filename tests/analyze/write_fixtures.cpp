@@ -3,8 +3,12 @@
 //   DIR/hand/hand.h5      5 rods, 6 contacts chosen by hand (expected numbers in check_json.cpp)
 //   DIR/median/median.h5  no /config: alpha must come from the median l/d (2.75)
 //   DIR/planted/*.h5      4 alphas x 6 packings with planted f = f_0(alpha) + c dz and p = A dz^t
-//   DIR/bad/*.h5          one damage each (checkpoint, version, shape, NaN, index, stalled) and
-//                         mismatch.h5, a good packing whose /observables/z disagrees (a warning)
+//                         (and a model spectrum each)
+//   DIR/spectrum/*.h5     the hand packing with the hand spectra 0, 1, 2 (spectra.hpp)
+//   DIR/bad/*.h5          one damage each (checkpoint, version, shape, NaN, index, stalled; in
+//                         /response/spectrum: omega2's length, a NaN weight, a wrong zero-mode
+//                         count, weights that do not sum to 1) and mismatch.h5, a good packing
+//                         whose /observables/z disagrees (a warning)
 
 #include <cmath>
 #include <cstdio>
@@ -15,6 +19,7 @@
 #include "../../tools/sc_jam/h5util.hpp"
 #include "fixture_file.hpp"
 #include "planted.hpp"
+#include "spectra.hpp"
 
 using fixtures::axial_contact;
 using fixtures::Fixture;
@@ -105,6 +110,16 @@ void bad_files(std::string const& dir)
     replace(dir + "/nonfinite.h5", "/contacts/overlap", ov, {m});
     write_fixture(dir + "/bad_index.h5", good);
     replace_int(dir + "/bad_index.h5", "/contacts/j", {1, 2, 2, 3, 3, 8});
+
+    fixtures::Spectrum const sp = spectra::hand(0);
+    fx = good, fx.spectrum = sp, fx.spectrum->omega2.pop_back(); // 24 modes for 5 rods
+    write_fixture(dir + "/spectrum_length.h5", fx);
+    fx = good, fx.spectrum = sp, fx.spectrum->rotation[7] = std::numeric_limits<double>::quiet_NaN();
+    write_fixture(dir + "/spectrum_nan.h5", fx);
+    fx = good, fx.spectrum = sp, fx.spectrum->zero_modes = 4; // omega2 has 3
+    write_fixture(dir + "/spectrum_count.h5", fx);
+    fx = good, fx.spectrum = sp, fx.spectrum->sliding[10] += 0.1;
+    write_fixture(dir + "/spectrum_weights.h5", fx);
 }
 
 } // namespace
@@ -119,12 +134,18 @@ int main(int argc, char** argv)
     std::string const dir = argv[1];
     try
     {
-        for (char const* sub : {"hand", "median", "planted", "bad"})
+        for (char const* sub : {"hand", "median", "planted", "spectrum", "bad"})
             std::filesystem::create_directories(dir + "/" + sub);
         write_fixture(dir + "/hand/hand.h5", hand());
         write_fixture(dir + "/median/median.h5", median());
         for (auto const& [name, fx] : planted::packings())
             write_fixture(dir + "/planted/" + name, fx);
+        for (int variant : {0, 1, 2})
+        {
+            Fixture fx = hand();
+            fx.spectrum = spectra::hand(variant);
+            write_fixture(dir + "/spectrum/hand" + std::to_string(variant) + ".h5", fx);
+        }
         bad_files(dir + "/bad");
     }
     catch (std::exception const& e)

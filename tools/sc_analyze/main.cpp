@@ -18,11 +18,13 @@
 #include "../sc_jam/atomic_file.hpp"
 #include "alpha_fits.hpp"
 #include "collapses.hpp"
+#include "density_of_states.hpp"
 #include "find_inputs.hpp"
 #include "packing_file.hpp"
 #include "packing_stats.hpp"
 #include "report.hpp"
 #include "summary.hpp"
+#include "scpack/version.hpp"
 
 namespace
 {
@@ -70,11 +72,16 @@ int main(int argc, char** argv)
     app.add_flag("--include-unconverged", include_unconverged,
                  "keep packings whose /run status is not converged (skipped by default)");
     app.add_flag("-q,--quiet", quiet, "print no summary on stdout");
+    app.set_version_flag("--version", std::string("sc_analyze ") + scpack::version);
     try
     {
         app.parse(argc, argv);
     }
     catch (CLI::CallForHelp const& e)
+    {
+        return app.exit(e);
+    }
+    catch (CLI::CallForVersion const& e)
     {
         return app.exit(e);
     }
@@ -140,6 +147,7 @@ int main(int argc, char** argv)
     a.groups = fit_by_alpha(a.packings);
     a.across = fit_across_alpha(a.groups);
     a.collapses = fit_collapses(a.packings);
+    a.dos = density_of_states(a.packings);
     // a file-size limit fails the write (EFBIG, reported) instead of killing sc_analyze mid-write
     std::signal(SIGXFSZ, SIG_IGN);
     try

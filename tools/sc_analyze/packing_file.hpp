@@ -38,6 +38,22 @@ struct HessianModuli
     int status = 0; // of the minimisation it was taken after (0 converged)
 };
 
+// /response/spectrum: the vibrational modes of the dynamical matrix (sc_jam --protocol
+// spectrum; tools/sc_jam/response_layout.hpp). Checked on reading: 5N modes, finite values,
+// weights in [0, 1] summing to 1, and the file's zero and negative counts agreeing with omega2.
+struct SpectrumData
+{
+    std::vector<double> omega2; // ascending, in k_n / m
+    std::vector<double> weight_sliding, weight_transverse, weight_rotation; // per mode, summing to 1
+    long long zero_modes = 0;     // |omega2| <= zero_threshold
+    long long negative_modes = 0; // omega2 < -zero_threshold (an unstable direction)
+    long long predicted_zero_modes = 0, predicted_sliding = 0, predicted_rattlers = 0, predicted_turning = 0;
+    double predicted_in_null_space = 1; // smallest share of a predicted zero mode in the computed null space
+    double zero_threshold = 0, softest_nonzero = 0;
+    double z = 0, dz = 0; // of the configuration the modes belong to (after the Hessian's minimisation)
+    int status = 0;       // of that minimisation (0 converged)
+};
+
 struct PackingFile
 {
     std::string path;
@@ -53,6 +69,7 @@ struct PackingFile
     std::optional<double> file_z, file_p; // /observables/z, /observables/p (for the cross-check)
     std::optional<ResponseSeries> bulk, shear;
     std::optional<HessianModuli> hessian;
+    std::optional<SpectrumData> spectrum;
 };
 
 // Throws ReadError for anything that is not a complete, finite scpack-packing file.

@@ -139,6 +139,8 @@ PackingStats compute_stats(PackingFile const& p)
     s.hessian = p.hessian;
     s.K_used = used(s.bulk, p.hessian, true);
     s.mu_used = used(s.shear, p.hessian, false);
+    if (p.spectrum)
+        s.spectrum = spectrum_stats(*p.spectrum);
     // the side-contact moduli per side contact and per unit length (docs/analysis.md)
     auto reduced = [&](std::optional<UsedModulus> const& m) -> std::optional<double> {
         if (!m || !std::isfinite(m->side) || !(s.z_s > 0) || !(s.phi > 0))

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "packing_file.hpp"
+#include "spectrum_stats.hpp"
 #include "scpack/analysis/modulus_fit.hpp"
 
 namespace scanalyze
@@ -46,6 +47,7 @@ struct PackingStats
     std::optional<ModulusResult> bulk, shear;
     std::optional<HessianModuli> hessian;
     std::optional<UsedModulus> K_used, mu_used;
+    std::optional<SpectrumStats> spectrum; // absent without /response/spectrum
     // K_hat_s = K_s l / (phi z_s), mu_hat_s = mu_s l / (phi z_s) (absent without the fit or z_s)
     std::optional<double> K_hat_s, mu_hat_s;
     // cross-check with /observables (absent when the file has none)

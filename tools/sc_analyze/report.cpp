@@ -1,6 +1,5 @@
 #include "report.hpp"
 
-
 #include <cmath>
 #include <stdexcept>
 
@@ -73,6 +72,81 @@ json hessian(std::optional<HessianModuli> const& h)
             {"status", h->status}};
 }
 
+json numbers(std::vector<double> const& v)
+{
+    json j = json::array();
+    for (double x : v)
+        j.push_back(num(x));
+    return j;
+}
+
+json spectrum(std::optional<SpectrumStats> const& s)
+{
+    if (!s)
+        return nullptr;
+    return {{"modes", s->modes},
+            {"zero_modes", s->zero_modes},
+            {"predicted_zero_modes", s->predicted_zero_modes},
+            {"zero_modes_match", s->zero_modes_match()},
+            {"predicted", {{"sliding", s->predicted_sliding}, {"rattlers", s->predicted_rattlers},
+                           {"turning", s->predicted_turning}}},
+            {"predicted_in_null_space", num(s->predicted_in_null_space)},
+            {"negative_modes", s->negative_modes},
+            {"nonzero_modes", s->nonzero_modes},
+            {"zero_threshold", num(s->zero_threshold)},
+            {"softest_nonzero", num(s->softest_nonzero)},
+            {"omega_min", num(s->omega_min)},
+            {"omega_max", num(s->omega_max)},
+            {"z", num(s->z)},
+            {"dz", num(s->dz)},
+            {"status", s->status},
+            {"histogram", {{"first_bin", s->histogram.first_bin}, {"counts", s->histogram.counts}}}};
+}
+
+// null when no packing has a spectrum; else the grid, the groups and the packings left out.
+json density_of_states(DensityOfStates const& d, std::vector<PackingStats> const& ps)
+{
+    if (d.paths.empty() && d.excluded.empty())
+        return nullptr;
+    std::vector<double> edges, centres;
+    for (int k = d.first_bin; k <= d.first_bin + d.bins; ++k)
+        edges.push_back(omega_edge(k));
+    for (int k = d.first_bin; k < d.first_bin + d.bins; ++k)
+        centres.push_back(std::sqrt(omega_edge(k) * omega_edge(k + 1)));
+    json groups = json::array();
+    for (auto const& g : d.groups)
+    {
+        json paths = json::array();
+        for (std::size_t m : g.members)
+            paths.push_back(ps[m].path);
+        groups.push_back({{"alpha", num(g.alpha)},
+                          {"dz_positive", g.dz_positive},
+                          {"dz_min", g.dz_positive ? num(g.dz_lo) : json(nullptr)},
+                          {"dz_max", num(g.dz_hi)},
+                          {"dz_mean", num(g.dz_mean)},
+                          {"n_packings", g.members.size()},
+                          {"paths", paths},
+                          {"modes", g.modes},
+                          {"zero_modes", g.zero_modes},
+                          {"negative_modes", g.negative_modes},
+                          {"counts", g.counts},
+                          {"D", numbers(g.D)},
+                          {"D_err", numbers(g.D_err)},
+                          {"weight_sliding", numbers(g.sliding)},
+                          {"weight_transverse", numbers(g.transverse)},
+                          {"weight_rotation", numbers(g.rotation)}});
+    }
+    return {{"omega_bins_per_decade", omega_bins_per_decade},
+            {"first_bin", d.first_bin},
+            {"bins", d.bins},
+            {"omega_edges", edges},
+            {"omega_centres", centres},
+            {"dz_groups_per_decade", dz_groups_per_decade},
+            {"groups", groups},
+            {"paths", d.paths},
+            {"excluded", d.excluded}};
+}
+
 json packing(PackingStats const& s)
 {
     json j = {{"path", s.path},
@@ -106,7 +180,8 @@ json packing(PackingStats const& s)
               {"shear", modulus(s.shear, "mu")},
               {"hessian", hessian(s.hessian)},
               {"K_used", used(s.K_used)},
-              {"mu_used", used(s.mu_used)}};
+              {"mu_used", used(s.mu_used)},
+              {"spectrum", spectrum(s.spectrum)}};
     if (s.file_z || s.file_p)
         j["cross_check"] = {{"z_file", num(s.file_z)},
                             {"p_file", num(s.file_p)},
@@ -227,7 +302,8 @@ json to_json(Analysis const& a)
             {"warnings", a.warnings},
             {"packings", packings},
             {"by_alpha", groups},
-            {"across_alpha", {{"f0_power_law", across}, {"collapses", collapses}}}};
+            {"across_alpha", {{"f0_power_law", across}, {"collapses", collapses}}},
+            {"density_of_states", density_of_states(a.dos, a.packings)}};
 }
 
 } // namespace scanalyze

@@ -9,6 +9,7 @@
 
 #include "alpha_fits.hpp"
 #include "collapses.hpp"
+#include "density_of_states.hpp"
 #include "packing_stats.hpp"
 
 namespace scanalyze
@@ -31,6 +32,7 @@ struct Analysis
     std::vector<AlphaGroup> groups;
     AcrossAlpha across;
     std::vector<Collapse> collapses;
+    DensityOfStates dos;
 };
 
 nlohmann::json to_json(Analysis const& a);

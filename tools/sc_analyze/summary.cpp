@@ -20,6 +20,44 @@ std::string fmt(char const* f, double v)
 
 std::string pm(double v, double e) { return fmt("%.5g", v) + " +- " + fmt("%.2g", e); }
 
+// The spectra's zero-mode counts per packing, then the density-of-states groups; nothing when
+// no packing has a spectrum.
+void print_spectra(std::ostream& out, Analysis const& a)
+{
+    long long with = 0, match = 0, unstable = 0;
+    for (auto const& s : a.packings)
+        if (s.spectrum)
+            ++with, match += s.spectrum->zero_modes_match(), unstable += s.spectrum->negative_modes > 0;
+    if (with == 0)
+        return;
+    out << "spectra: " << with << " packing(s); zero modes = predicted in " << match << ", negative modes in "
+        << unstable << "\n";
+    char line[512];
+    std::snprintf(line, sizeof line, "  %-10s %9s %6s %9s %6s %9s %11s  %s\n", "alpha", "dz", "zero", "predicted",
+                  "match", "negative", "omega_min", "file");
+    out << line;
+    for (auto const& p : a.packings)
+        if (auto const& s = p.spectrum)
+        {
+            std::snprintf(line, sizeof line, "  %-10.6g %9.4f %6lld %9lld %6s %9lld %11s  %s\n", p.alpha, p.dz,
+                          s->zero_modes, s->predicted_zero_modes, s->zero_modes_match() ? "yes" : "NO",
+                          s->negative_modes, fmt("%.4g", s->omega_min).c_str(), p.path.c_str());
+            out << line;
+        }
+    auto const& d = a.dos;
+    if (d.groups.empty())
+        out << "D(omega): none (no usable spectrum)\n";
+    else
+        out << "D(omega): " << omega_bins_per_decade << " bins per decade, omega " << fmt("%.3g", omega_edge(d.first_bin))
+            << "-" << fmt("%.3g", omega_edge(d.first_bin + d.bins)) << ", " << d.groups.size() << " group(s):\n";
+    for (auto const& g : d.groups)
+        out << "  alpha " << fmt("%.6g", g.alpha) << ", dz "
+            << (g.dz_positive ? fmt("%.3g", g.dz_lo) + "-" + fmt("%.3g", g.dz_hi) : std::string("<= 0")) << ": "
+            << g.members.size() << " packing(s), " << g.modes << " modes, " << g.negative_modes << " negative\n";
+    for (auto const& e : d.excluded)
+        out << "  left out: " << e << "\n";
+}
+
 } // namespace
 
 void print_summary(std::ostream& out, Analysis const& a, std::string const& output_path)
@@ -85,6 +123,7 @@ void print_summary(std::ostream& out, Analysis const& a, std::string const& outp
                 << r.packings << ")";
         out << "\n";
     }
+    print_spectra(out, a);
     out << "written: " << output_path << "\n";
 }
 

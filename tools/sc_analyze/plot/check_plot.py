@@ -6,8 +6,10 @@
 - Every array in DIR/plotted.json must be the analysed numbers: each drawn point is looked up
   in analysis.json by its packing's path (or its alpha for per-alpha fits) and recomputed here
   independently (z_e/z, p, dz, f, <delta^2>, K, mu, mu alpha^2, the fits' parameters, the
-  collapses' rescaled points from their a and b), to 1e-12 relative.
-- Every point the JSON allows is drawn: the count of packings with p > 0 and dz > 0, etc.
+  collapses' rescaled points from their a and b, each density-of-states curve's D and mode
+  weights at its bins' centres), to 1e-12 relative.
+- Every point the JSON allows is drawn: the count of packings with p > 0 and dz > 0, every
+  bin with D > 0 of every density-of-states group, etc.
 - Every PNG listed exists, decodes, and is not blank (pixel variance > 0); every PDF exists and
   starts with %PDF. --require names figures that must exist (default: none; the CI test asks
   for phi_alpha, end_fraction, pressure, f_dz, overlap).
@@ -50,7 +52,37 @@ def main(argv=None):
             errors.append(f"{fig}/{series}: {what}: plotted {got!r}, analysis {want!r}")
 
     def alpha_of(series):
-        return round(float(series.split("alpha=")[1]), 6)
+        return round(float(series.split("alpha=")[1].split(" ")[0]), 6)
+
+    dos = doc.get("density_of_states") or {}
+
+    def check_spectrum_series(fig, series, rec):
+        """dos: "D alpha=A group=I" is group I's D at the bins with D > 0, at the bin centres;
+        mode_weights: "KEY alpha=A group=I" its weight KEY at the bins that have modes."""
+        key, i = series.split(" ")[0], int(series.split("group=")[1])
+        groups = dos.get("groups", [])
+        if i >= len(groups) or round(float(groups[i]["alpha"]), 6) != alpha_of(series):
+            errors.append(f"{fig}/{series}: no such group in density_of_states")
+            return
+        g, centres = groups[i], dos["omega_centres"]
+        ys = g["D"] if fig == "dos" else g.get(key)
+        if ys is None:
+            errors.append(f"{fig}/{series}: no {key} in the group")
+            return
+        keep = [b for b, y in enumerate(ys) if y is not None and (fig != "dos" or y > 0)]
+        if len(keep) != len(rec["x"]):
+            errors.append(f"{fig}/{series}: {len(rec['x'])} points drawn, the group has {len(keep)}")
+            return
+        for n, b in enumerate(keep):
+            expect(fig, series, rec["x"][n], centres[b], f"omega of bin {b}")
+            expect(fig, series, rec["y"][n], ys[b], f"value of bin {b}")
+            if fig == "dos":
+                e = g["D_err"][b]
+                got = rec["yerr"][n]
+                expect(fig, series, float("nan") if got is None else got, float("nan") if e is None else e,
+                       f"error of bin {b}")
+        if fig == "dos" and rec.get("group_paths") != g["paths"]:
+            errors.append(f"{fig}/{series}: the group's paths differ")
 
     # per-packing quantities, recomputed from the packing's record
     per_packing = {
@@ -135,6 +167,8 @@ def main(argv=None):
                          "mu_alpha2": lambda p: p["mu_used"]["value"]}[name](p)
                     expect(fig, series, rec["x"][i], p["dz"] * p["alpha"] ** c["a"], f"x of {path}")
                     expect(fig, series, rec["y"][i], q * p["alpha"] ** c["b"], f"y of {path}")
+            elif fig in ("dos", "mode_weights"):
+                check_spectrum_series(fig, series, rec)
             else:
                 errors.append(f"{fig}/{series}: unknown series")
 
@@ -158,6 +192,13 @@ def main(argv=None):
     for name, c in doc["across_alpha"].get("collapses", {}).items():
         if c.get("ok"):
             want[("collapse", name + " ")] = len(c["paths"])
+    # every density-of-states group drawn once in dos and thrice (one per weight) in mode_weights
+    for fig, per_group in (("dos", 1), ("mode_weights", 3)):
+        drawn = len(figs.get(fig, {}))
+        expected = per_group * sum(1 for g in dos.get("groups", []) if any(d and d > 0 for d in g["D"]))
+        checked += 1
+        if drawn != expected:
+            errors.append(f"{fig}: {drawn} curves drawn, the analysis has {expected}")
     for (fig, prefix), n in want.items():
         got = count(fig, prefix)
         checked += 1

@@ -16,6 +16,9 @@ Writes into DIR, for each figure whose data are in the JSON, NAME.png and NAME.p
   moduli          K, mu and mu alpha^2 vs dz (log-log), with their standard errors
   collapse        the fitted scaling collapses: alpha^b <delta^2> and alpha^b_K K_hat_s vs
                   dz alpha^a, alpha^b mu vs dz, with (a, b) +- their bootstrap errors from the JSON
+  dos             D(omega) per alpha (log-log), one curve per distance-to-jamming group
+  mode_weights    the bin-averaged sliding, rotation and transverse weights of the modes vs omega
+                  (these two only where packings have /response/spectrum: plot_spectrum.py)
 
 One colour per alpha throughout. A figure (or a panel) whose data are missing is skipped with a
 note on stderr, not an error. DIR/plotted.json records every array drawn (x, y, errors, and
@@ -35,7 +38,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-FIGURES = ("phi_alpha", "end_fraction", "pressure", "f_dz", "overlap", "moduli", "collapse")
+# plot_spectrum.py lies beside this file, wherever this one is run from
+if str(Path(__file__).resolve().parent) not in sys.path:
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+import plot_spectrum  # noqa: E402
+
+FIGURES = ("phi_alpha", "end_fraction", "pressure", "f_dz", "overlap", "moduli", "collapse", "dos", "mode_weights")
 
 
 def _num(x):
@@ -407,6 +415,8 @@ def plot_analysis(doc, outdir):
     colors = alpha_colors(round(float(p["alpha"]), 6) for p in doc.get("packings", []))
     for fn in (fig_phi_alpha, fig_end_fraction, fig_pressure, fig_f_dz, fig_overlap, fig_moduli, fig_collapse):
         fn(doc, rec, colors, outdir, written)
+    for fn in (plot_spectrum.fig_dos, plot_spectrum.fig_mode_weights):
+        fn(doc, rec, outdir, written, _save)
     out = {"source": doc.get("_source"), "figures": rec.data, "notes": rec.notes,
            "files": [Path(w).name for w in written]}
     with open(Path(outdir) / "plotted.json", "w") as f:
