@@ -28,11 +28,11 @@ add_test(NAME sc_jam_cli
     grep -q 'execution.threads = 65536: must be at most' t.err
     test ! -e t.h5")
 
-# the README's config table is the one sc_jam generates from its key table (docs stay true)
+# docs/config_reference.md's table is the one sc_jam generates from its key table (docs stay true)
 add_test(NAME sc_jam_readme_table
   COMMAND bash -c "set -e; '$<TARGET_FILE:sc_jam>' --print-config-reference > '${CMAKE_CURRENT_BINARY_DIR}/reference.md'
-    missing=$(grep -v -x -F -f '${scpack_SOURCE_DIR}/README.md' '${CMAKE_CURRENT_BINARY_DIR}/reference.md' || true)
-    if [ -n \"$missing\" ]; then echo \"README.md lacks these lines of sc_jam --print-config-reference:\"; echo \"$missing\"; exit 1; fi")
+    missing=$(grep -v -x -F -f '${scpack_SOURCE_DIR}/docs/config_reference.md' '${CMAKE_CURRENT_BINARY_DIR}/reference.md' || true)
+    if [ -n \"$missing\" ]; then echo \"docs/config_reference.md lacks these lines of sc_jam --print-config-reference:\"; echo \"$missing\"; exit 1; fi")
 
 # write a tiny packing, then read it back with our own reader
 add_test(NAME sc_jam_h5_roundtrip
