@@ -86,9 +86,9 @@ add_test(NAME omp_1thread COMMAND scpack_tests_omp "~single precision*" "~near-p
 set_tests_properties(omp_1thread PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 add_test(NAME omp_2threads COMMAND scpack_tests_omp)
 # Short spins: libgomp's default spin at every barrier beside another test (ctest -j) costs
-# whole time slices per parallel region (README, "sc_jam", Threads); it is read at start-up.
+# whole time slices per parallel region (docs/sc_jam.md, Threads); it is read at start-up.
 # PROCESSORS 2: `ctest -j` runs it on two cores of its own (two of these side by side on two
-# cores took 8x as long; RESULTS 5c) while the one-thread tests share the cores
+# cores took 8x as long; RESULTS.md, "CI's time") while the one-thread tests share the cores
 set_tests_properties(omp_2threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;GOMP_SPINCOUNT=1000" PROCESSORS 2)
 
 # The soak (benchmarks/bench_soak.cpp, issue 17) at a tiny scene: 20 packings back to back in
@@ -146,6 +146,11 @@ endif()
 # sc_analyze on hand-made, planted and bad files, and on sc_jam's output
 if(SCPACK_ENABLE_TOOLS)
   add_subdirectory(analyze)
+endif()
+
+# the top-level README's commands, run as written (tests/docs/, docs/testing.md)
+if(SCPACK_ENABLE_TOOLS)
+  add_subdirectory(docs)
 endif()
 
 # The small campaign's CI-sized variant end to end (signac-flow): init, run, interrupt, resume,
