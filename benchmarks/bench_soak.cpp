@@ -16,7 +16,7 @@
 // warm-up (after packing warmup-1) against the end, growth in bytes and per packing, pass/fail.
 // Exit 0 pass, 1 fail (a limit exceeded, or a jam that did not converge), 2 usage. A protocol
 // step that did not converge is counted, not failed: the paper's blend can floor above the
-// response tolerance on some packings (README, "Moduli").
+// response tolerance on some packings (docs/sc_jam.md, "Moduli").
 // Why these limits: with glibc's per-thread cache off (GLIBC_TUNABLES=glibc.malloc.tcache_count=0;
 // it holds freed chunks, which mallinfo2 counts as in use) the heap in use is exact, so any byte
 // it gains is a leak (the ctest soak allows 0); the resident set moves by whole pages; device

@@ -181,7 +181,7 @@ for s in "$@"; do
       ab=${ACC_BUDGET:-$(( ${DEADLINE:-0} > 0 ? $(left) - 15 : 240 ))}; [ "$ab" -le 0 ] && ab=1
       [ -x build-gpu/benchmarks/bench_fire_cuda ] || { echo "accuracy: no build-gpu/benchmarks/bench_fire_cuda"; continue; }
       echo "accuracy: budget $ab s, ${ACC_JOBS:-4} jobs"; t=$(date +%s)
-      # host-side OpenMP of K processes at once: few threads each, idle ones not spinning (README, Threads)
+      # host-side OpenMP of K processes at once: few threads each, idle ones not spinning (docs/sc_jam.md, Threads)
       OMP_NUM_THREADS=${ACC_OMP_THREADS:-2} GOMP_SPINCOUNT=1000 \
       python3 benchmarks/accuracy.py run --bench build-gpu/benchmarks/bench_fire_cuda --out "$OUT/accuracy.jsonl" \
         --jobs "${ACC_JOBS:-4}" --seeds "${ACC_SEEDS:-1,2,3}" ${ACC_ALPHAS:+--alphas "$ACC_ALPHAS"} --budget "$ab" \

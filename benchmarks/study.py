@@ -20,7 +20,7 @@ import sys
 
 DEFAULT = {}
 REFERENCE = {"etol": "1e-10", "rtol": "1e-7", "ekin": "1e-18"}
-# one factor at a time around the default (include/scpack defaults, README)
+# one factor at a time around the default (include/scpack defaults, docs/config_reference.md)
 VARIANTS = {
     "default": {},
     "exact": {"rule": "exact"},

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The small campaign in one command (README, "the third command"): create its jobs (pressure
+# The small campaign in one command (campaigns/README.md): create its jobs (pressure
 # ladders: alpha 4, 6, 10 x 2 seeds; --fixed-phi: the earlier 18 fixed-phi jobs), jam and respond
 # (bulk, shear) every packing with sc_jam, analyse them with sc_analyze and draw the figures.
 #   bash campaigns/small/run.sh [--parallel P] [--fixed-phi]     (default P: the core count)

@@ -1,5 +1,5 @@
 #pragma once
-// Writes a hand-made packing file in sc_jam's layout (README, "HDF5 layout"): the rods, the box,
+// Writes a hand-made packing file in sc_jam's layout (docs/file_format.md): the rods, the box,
 // the contacts exactly as given, /observables from scpack's own compute_observables, /run,
 // /config and optionally /response series. Test fixtures for sc_analyze: the numbers a test
 // expects come from the contacts it chose, and go through sc_analyze's real reader.

@@ -1,6 +1,6 @@
 #pragma once
-// One packing file as sc_analyze needs it: the raw arrays, read from sc_jam's layout (README,
-// "HDF5 layout") and checked (format, shapes, types, finite values, index ranges). Nothing is
+// One packing file as sc_analyze needs it: the raw arrays, read from sc_jam's layout
+// (docs/file_format.md) and checked (format, shapes, types, finite values, index ranges). Nothing is
 // computed here; packing_stats.hpp recomputes the observables from these arrays.
 
 #include <cstddef>

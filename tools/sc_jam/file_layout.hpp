@@ -1,6 +1,6 @@
 #pragma once
 // The one description of sc_jam's files: every group, dataset and attribute of a packing
-// (README.md, "HDF5 layout"), of its /response, and of a checkpoint, in file order, with the
+// (docs/file_format.md), of its /response, and of a checkpoint, in file order, with the
 // unit of each dataset (docs/units.md) and where its value comes from. Two writers walk it,
 // so they cannot disagree on a name, a type, a shape or a unit: the HDF5 writer
 // (output.cpp, response_io.cpp: H5Sink) and the Python bindings' records (python/src/records.hpp),

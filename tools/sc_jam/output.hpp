@@ -1,5 +1,5 @@
 #pragma once
-// sc_jam's HDF5 files: the packing (layout in README.md, "HDF5 layout") and the checkpoint.
+// sc_jam's HDF5 files: the packing (layout in docs/file_format.md) and the checkpoint.
 // Both are built in memory and written whole (atomic_file.hpp). Their readers: input.hpp.
 
 #include <string>

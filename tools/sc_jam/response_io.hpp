@@ -1,5 +1,5 @@
 #pragma once
-// The response of sc_jam's protocols in HDF5 (README.md, "HDF5 layout", response/), their
+// The response of sc_jam's protocols in HDF5 (docs/file_format.md, response/), their
 // fits, and the copy of a packing that `--from` writes (its reader: input.hpp).
 
 #include <hdf5.h>

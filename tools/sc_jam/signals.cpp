@@ -13,7 +13,7 @@ namespace scjam
 // compiler) take each other's cores for whole time slices: 30-100x slower. 1000 rounds
 // (~10 us) still catch the next region of a step; measured, it keeps a lone run within 1.3x of
 // the full spin and runs that share cores within 1.3x of never spinning, which costs a lone
-// run 2.2-2.7x (README, "sc_jam"). libgomp reads the setting once, as it loads, before main
+// run 2.2-2.7x (docs/sc_jam.md, Threads). libgomp reads the setting once, as it loads, before main
 // (setenv here is too late), so sc_jam runs itself again, once, unless the caller chose.
 void bound_openmp_spinning(char** argv)
 {

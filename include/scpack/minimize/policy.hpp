@@ -50,7 +50,7 @@ template <class Real> struct FireSchedule
     Real f_dec = Real(0.5);   // dt cut on P <= 0, in (0, 1)
     Real f_alpha = Real(0.99); // alpha decay factor, in (0, 1]
     Real dt_max = Real(0.2);  // largest time step (>= run.dt); 10 x the default run.dt, 0.5 is
-                              // past stability (README)
+                              // past stability (docs/README.md, conventions in short)
 
     // The knobs on their own (validate_knobs of a policy's Params)...
     void validate_schedule(std::string const& section, Real alpha_start) const

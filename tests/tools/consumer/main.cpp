@@ -1,4 +1,4 @@
-// The README's embedding example: jam a small random packing and print its observables.
+// The embedding example of docs/embedding.md: jam a small random packing and print its observables.
 #include <cstdio>
 
 #include <scpack/backends/openmp.hpp>
