@@ -76,7 +76,7 @@ VARIANTS = {
     "linear 0.1>two_point 0.03>0.01": {"rule": "linear", "theta": "0.1", "then": "two_point:0.03,two_point:0.01"},
 }
 ANNEALED_REF = "two_point 0.1>0.03>0.01"
-# run order, cheap to expensive (RESULTS 3, 3b: the blends at 0.1 converge in about the default's
+# run order, cheap to expensive (RESULTS.md "Speed against accuracy", RESULTS_physics.md "Near-parallel rules": the blends at 0.1 converge in about the default's
 # steps, two_point takes more as its angle falls, exact mostly runs to the cap), except that
 # two_point's two largest angles and the annealed variants, what the reference needs, come
 # before the blends that ran to the cap or took 3x the steps in the study (miss 0.1 in 3 of 7

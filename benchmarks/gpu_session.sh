@@ -63,7 +63,7 @@ for s in "$@"; do
           build-gpu/benchmarks/bench_fire_cuda steps $sc 1100 100 > "$f" 2>&1
         python3 benchmarks/ncu_summary.py "$f"
       done;;
-    profile-warm) # the plan of RESULTS 1a: the steady step at 6144 with warm caches, and the
+    profile-warm) # the plan in RESULTS.md, "GPU step": the steady step at 6144 with warm caches, and the
       # 1e6 rebuild's BuildVerlet (throughput and stall sections); not yet run
       f="$OUT/ncu_warm_6144_20.csv"
       timeout 150 ncu --clock-control none --cache-control none --metrics gpu__time_duration.sum --csv \

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Linear response against N (docs/linear_response.md; benchmarks/RESULTS.md "Linear response
+# Linear response against N (docs/linear_response.md; benchmarks/RESULTS_physics.md "Linear response
 # against N"): per packing, the quasistatic protocols (bulk, shear: 8 strain steps each, a
 # minimisation per step), the Hessian's moduli (sparse assembly + LU) and the dense spectrum,
 # each timed by sc_jam itself (--json), with K and mu from both methods and the zero-mode count

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The moduli table of benchmarks/RESULTS.md ("Moduli"): K and mu near jamming against the
+# The moduli table of benchmarks/RESULTS_physics.md ("Moduli"): K and mu near jamming against the
 # response tolerance (dgamma 1e-5) and against dgamma (tolerance 1e-6), for the paper's blend
 # and the C1 weight. One JSON line per run on stdout, then a table.
 #   bash benchmarks/moduli_sweep.sh BUILD_DIR [N ALPHA PHI LARGE_FRACTION]

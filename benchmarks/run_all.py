@@ -29,7 +29,7 @@ import time
 
 # "near jamming": phi chosen from the scan suite and the study (benchmarks/RESULTS.md); jammed,
 # small dz. alpha 10 was 0.40 until the study found that scene unjammed (E = 0) at its minimum;
-# the H100 rows of RESULTS 1b/1c were measured at 0.40.
+# earlier H100 rows (RESULTS.md's history in git) were measured at 0.40.
 NEAR_JAMMING = {10: 0.45, 20: 0.24, 40: 0.13}
 
 

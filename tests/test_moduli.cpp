@@ -106,7 +106,7 @@ TEST_CASE("disordered packing above jamming: K > mu > 0, central estimates indep
     init::RandomPackingSpec spec;
     spec.n = 128, spec.alpha = 2, spec.large_fraction = 0, spec.phi = 0.75, spec.seed = 1;
     // the C1 near-parallel weight: at this scene the paper's linear blend floors at residuals
-    // of ~2e-4 (benchmarks/RESULTS.md, moduli), far above what a modulus needs
+    // of ~2e-4 (benchmarks/RESULTS_physics.md, moduli), far above what a modulus needs
     minimize::MinimizeParams<double> prm;
     prm.contact.near_parallel.rule = geometry::NearParallelRule::smooth_theta;
     prm = protocol::response_minimize_params(prm, 1e-6);

@@ -66,7 +66,7 @@ minimize::MinimizeParams<double> response_params()
 } // namespace
 
 // The C1 near-parallel weight: at this scene the paper's linear blend floors at residuals of
-// ~2e-4 (benchmarks/RESULTS.md, moduli), far above what a modulus needs.
+// ~2e-4 (benchmarks/RESULTS_physics.md, moduli), far above what a modulus needs.
 inline minimize::MinimizeParams<double> smooth_rule()
 {
     minimize::MinimizeParams<double> prm;

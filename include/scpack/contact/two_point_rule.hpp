@@ -30,7 +30,7 @@
 // Smoothness: U is C1. Where one rod's end passes the projection of the other's end, a hard
 // clamp of the end p_e (moving -> fixed) would make the force jump by (1 - w)/4 k delta_e
 // (n_e . u_p); FIRE stalled on such jumps at residuals 1e-3 to 9e-3 (two_point at 0.1 rad,
-// benchmarks/RESULTS.md 3b). So the end is clamped smoothly: s = X inside, s = +-h_p beyond,
+// benchmarks/RESULTS_physics.md, "Near-parallel rules"). So the end is clamped smoothly: s = X inside, s = +-h_p beyond,
 // and s = +-(h_p - (h_p + eps - |X|)^2 / (4 eps)) for |X| within eps of h_p
 // (eps = end_clamp_width: a quarter of min(h_p, d)), which is C1 in X; the term then adds
 // (n . u_p) s'(X) dX, with s' going from 1 to 0 across the band. Each term is harmonic, so U

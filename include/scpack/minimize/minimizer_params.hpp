@@ -21,7 +21,7 @@ namespace scpack::minimize
 {
 
 // The automatic skin (run.skin = 0). 0.8 takes 1.4-2x fewer seconds per step than 0.3 at
-// alpha >= 20 and at N = 1e6 on the GPU (fewer rebuilds; benchmarks/RESULTS.md sections 1, 3),
+// alpha >= 20 and at N = 1e6 on the GPU (fewer rebuilds; benchmarks/RESULTS.md, "GPU step", "Speed against accuracy"),
 // but the minimum-image rule counts the skin, so small boxes keep 0.3.
 inline constexpr double kAutoSkin = 0.8;
 inline constexpr double kSmallSkin = 0.3;
