@@ -13,6 +13,8 @@
 // rename.
 
 #include <fcntl.h>
+#include <limits.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -50,6 +52,38 @@ inline FileId file_id(std::string const& path)
     return {st.st_dev, st.st_ino};
 }
 
+// Why `path` is not a regular file to read, or "" when it is (following symbolic links): "no
+// such file", "a loop of symbolic links", "is a FIFO, not a regular file", ... A reader that
+// opened a FIFO would wait for a writer for ever.
+inline std::string not_regular_file(std::string const& path)
+{
+    struct stat st{};
+    if (::stat(path.c_str(), &st) != 0)
+        return errno == ENOENT || errno == ENOTDIR ? "no such file"
+               : errno == ELOOP                    ? "a loop of symbolic links, no file"
+                                                   : std::strerror(errno);
+    if (S_ISREG(st.st_mode))
+        return "";
+    char const* what = S_ISDIR(st.st_mode)    ? "a directory"
+                       : S_ISCHR(st.st_mode)  ? "a character device"
+                       : S_ISBLK(st.st_mode)  ? "a block device"
+                       : S_ISFIFO(st.st_mode) ? "a FIFO"
+                       : S_ISSOCK(st.st_mode) ? "a socket"
+                                              : "something else";
+    return std::string("is ") + what + ", not a regular file";
+}
+
+// The temporary file an atomic write fills before renaming it to `path`: hidden, beside it,
+// and named by the process.
+inline std::filesystem::path temp_path_beside(std::string const& path)
+{
+    std::filesystem::path const target(path);
+    std::filesystem::path dir = target.parent_path();
+    if (dir.empty())
+        dir = ".";
+    return dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+}
+
 // Why `path` cannot be replaced by an atomic write, or "" when it can: it must name nothing
 // yet, or a regular file. Errors other than "no such file" are left to the write itself.
 inline std::string unfit_target(std::string const& path)
@@ -58,6 +92,18 @@ inline std::string unfit_target(std::string const& path)
         return "the path contains a NUL character";
     if (path.empty())
         return "the path is empty";
+    // a name too long for the directory fails only at the write, after the whole run: the
+    // name, and the temporary name beside it (".NAME.tmp.PID"), within NAME_MAX
+    std::filesystem::path const target(path), tmp = temp_path_beside(path);
+    long name_max = ::pathconf(tmp.parent_path().c_str(), _PC_NAME_MAX);
+    if (name_max <= 0)
+        name_max = NAME_MAX;
+    std::size_t const name_len = target.filename().string().size(), tmp_len = tmp.filename().string().size();
+    if (name_len > std::size_t(name_max) || tmp_len > std::size_t(name_max))
+        return "its file name is " + std::to_string(name_len) + " bytes long, its temporary name " +
+               std::to_string(tmp_len) + ": more than the " + std::to_string(name_max) +
+               " a name may have here (NAME_MAX); use a name of at most " +
+               std::to_string(std::size_t(name_max) - (tmp_len - name_len)) + " bytes";
     struct stat st{};
     if (::lstat(path.c_str(), &st) != 0)
         return "";
@@ -74,15 +120,33 @@ inline std::string unfit_target(std::string const& path)
     return std::string("is ") + what + ": only a new file or a regular file is ever replaced";
 }
 
-// The temporary file an atomic write fills before renaming it to `path`: hidden, beside it,
-// and named by the process.
-inline std::filesystem::path temp_path_beside(std::string const& path)
+// Temporary files of earlier writes of `path` (".NAME.tmp.PID") whose process is no longer
+// alive (a SIGKILL during a write leaves one, up to the file's size): removed, so a name
+// written again and again does not collect them. A live process's, this one's, and anything
+// that is not a regular file are left alone. Best effort: errors are ignored.
+inline void remove_stale_temps(std::string const& path)
 {
-    std::filesystem::path const target(path);
-    std::filesystem::path dir = target.parent_path();
-    if (dir.empty())
-        dir = ".";
-    return dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+    std::filesystem::path const tmp = temp_path_beside(path);
+    std::string const name = tmp.filename().string();
+    std::string const prefix = name.substr(0, name.rfind('.') + 1); // ".NAME.tmp."
+    std::error_code ec;
+    for (auto it = std::filesystem::directory_iterator(tmp.parent_path(), ec);
+         !ec && it != std::filesystem::directory_iterator(); it.increment(ec))
+    {
+        std::string const other = it->path().filename().string();
+        if (other.size() <= prefix.size() || other.compare(0, prefix.size(), prefix) != 0 ||
+            other.size() - prefix.size() > 9)
+            continue;
+        std::string const digits = other.substr(prefix.size());
+        if (digits.find_first_not_of("0123456789") != std::string::npos)
+            continue;
+        pid_t const pid = pid_t(std::stol(digits));
+        struct stat st{};
+        if (pid <= 0 || pid == ::getpid() || ::lstat(it->path().c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+            continue;
+        if (::kill(pid, 0) != 0 && errno == ESRCH)
+            ::unlink(it->path().c_str());
+    }
 }
 
 // Write `size` bytes to `path` atomically; returns the identity of the file written. Throws
@@ -91,6 +155,7 @@ inline FileId write_file_atomic(std::string const& path, void const* data, std::
 {
     if (std::string const why = unfit_target(path); !why.empty())
         throw WriteError(why + " (nothing written)");
+    remove_stale_temps(path);
     std::string const tmp = temp_path_beside(path).string();
     int const fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (fd < 0)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "config_keys.hpp"
@@ -90,6 +91,88 @@ json integral(json const& v)
     return v;
 }
 
+// A config is a few KB and a few levels deep. A bound on both, checked on the text before
+// nlohmann parses it: 70,000 levels overflowed the stack (SIGSEGV), and a deep "_doc" cost
+// memory and file space with the square of its depth. Strings are skipped (a bracket in one
+// counts for nothing).
+void check_shape(std::string const& text, std::string const& origin)
+{
+    if (text.size() > kMaxConfigBytes)
+        throw ConfigError(origin + ": the config is " + std::to_string(text.size()) + " bytes, more than the " +
+                          std::to_string(kMaxConfigBytes) + " a config may have");
+    int depth = 0;
+    bool in_string = false, escaped = false;
+    for (std::size_t i = 0; i < text.size(); ++i)
+    {
+        char const c = text[i];
+        if (in_string)
+        {
+            if (escaped)
+                escaped = false;
+            else if (c == '\\')
+                escaped = true;
+            else if (c == '"')
+                in_string = false;
+        }
+        else if (c == '"')
+            in_string = true;
+        else if (c == '{' || c == '[')
+        {
+            if (++depth > kMaxConfigDepth)
+                throw ConfigError(origin + ": the JSON is nested more than " + std::to_string(kMaxConfigDepth) +
+                                  " levels deep (at byte " + std::to_string(i) + "): a config is a few levels deep");
+        }
+        else if (c == '}' || c == ']')
+            --depth;
+    }
+}
+
+// Parse with the shape bound and no duplicate keys (JSON lets the last one win silently:
+// {"scene":{"n":64,"n":512}} was 512 rods). `what` prefixes the parser's own message.
+json parse_checked(std::string const& text, std::string const& origin, std::string const& what)
+{
+    check_shape(text, origin);
+    struct Frame
+    {
+        bool object = false;
+        std::set<std::string> keys;
+        std::string key; // the latest key of this object
+    };
+    std::vector<Frame> frames;
+    json::parser_callback_t const cb = [&](int, json::parse_event_t ev, json& parsed) {
+        using E = json::parse_event_t;
+        if (ev == E::object_start || ev == E::array_start)
+            frames.push_back({ev == E::object_start, {}, {}});
+        else if ((ev == E::object_end || ev == E::array_end) && !frames.empty())
+            frames.pop_back();
+        else if (ev == E::key && !frames.empty())
+        {
+            std::string const k = parsed.get<std::string>();
+            if (!frames.back().keys.insert(k).second)
+            {
+                std::string path;
+                for (std::size_t f = 0; f + 1 < frames.size(); ++f)
+                    if (frames[f].object)
+                        path += frames[f].key + ".";
+                throw ConfigError(origin + ": key \"" + path + k +
+                                  "\" given twice (JSON would keep the last silently): give it once");
+            }
+            frames.back().key = k;
+        }
+        return true;
+    };
+    try
+    {
+        return json::parse(text, cb);
+    }
+    catch (json::exception const& e) // a parse error, or a number beyond a double (out_of_range)
+    {
+        std::string w = e.what();
+        auto const p = w.find("] ");
+        throw ConfigError(what + (p == std::string::npos ? w : w.substr(p + 2)));
+    }
+}
+
 } // namespace
 
 
@@ -116,17 +199,7 @@ Settings default_settings()
 
 ParsedConfig parse_config(std::string const& text, std::string const& origin)
 {
-    json in;
-    try
-    {
-        in = json::parse(text);
-    }
-    catch (json::exception const& e) // a parse error, or a number beyond a double (out_of_range)
-    {
-        std::string what = e.what();
-        auto const p = what.find("] ");
-        throw ConfigError(origin + ": not valid JSON: " + (p == std::string::npos ? what : what.substr(p + 2)));
-    }
+    json const in = parse_checked(text, origin, origin + ": not valid JSON: ");
     if (!in.is_object())
         throw ConfigError(origin + ": the config must be a JSON object, got " + show(in));
     Settings s = default_settings();
@@ -193,7 +266,7 @@ ParsedConfig parse_config(std::string const& text, std::string const& origin)
     validate_settings(s);
     ParsedConfig pc;
     pc.settings = s;
-    pc.given = in.dump(2);
+    pc.given = in.dump(); // one line: indented, a deep "_doc" grew with the square of its depth
     pc.resolved = resolved_json(s).dump(2);
     return pc;
 }
@@ -253,28 +326,14 @@ std::string target_list_text(std::vector<double> const& targets) { return target
 ParsedConfig parse_config_over_stored(std::string const& stored_resolved, std::string const& overrides,
                                       std::string const& origin)
 {
-    json merged;
-    try
-    {
-        merged = json::parse(stored_resolved);
-    }
-    catch (json::exception const& e)
-    {
-        throw ConfigError(origin + ": the stored config is not valid JSON (" + std::string(e.what()) + ")");
-    }
+    json merged = parse_checked(stored_resolved, origin + ": the stored config",
+                                origin + ": the stored config is not valid JSON: ");
     if (merged.is_object() && merged.contains("pressure") && merged["pressure"].is_object())
         merged["pressure"]["targets"] = ""; // the search that made the file is not run again
     if (!overrides.empty())
     {
-        json o;
-        try
-        {
-            o = json::parse(overrides);
-        }
-        catch (json::exception const& e)
-        {
-            throw ConfigError("the config given with --from is not valid JSON (" + std::string(e.what()) + ")");
-        }
+        json const o = parse_checked(overrides, "the config given with --from",
+                                     "the config given with --from is not valid JSON: ");
         if (!o.is_object())
             throw ConfigError("the config given with --from must be a JSON object");
         for (auto const& [section, value] : o.items())

@@ -2,6 +2,7 @@
 // sc_jam's JSON configuration: the table of keys (type, default, doc), parsing with full
 // validation, and the default config with its documentation.
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,7 +25,13 @@ struct ParsedConfig
     std::string resolved; // every key with its value, defaults filled in (JSON text)
 };
 
-// Parse and validate a config (JSON text). `origin` names it in messages.
+// A config's bounds, checked before it is parsed (and, for a file, before it is read whole).
+inline constexpr std::size_t kMaxConfigBytes = std::size_t(4) << 20;
+inline constexpr int kMaxConfigDepth = 64;
+
+// Parse and validate a config (JSON text). `origin` names it in messages. Refused before
+// parsing: more than kMaxConfigBytes or nested deeper than kMaxConfigDepth; and a key given
+// twice in one object.
 ParsedConfig parse_config(std::string const& text, std::string const& origin);
 
 // The complete default config; with_doc adds a "_doc" object to each section.

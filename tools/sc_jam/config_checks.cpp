@@ -25,6 +25,40 @@ namespace scjam
 using config_detail::fail;
 using config_detail::show;
 
+namespace
+{
+
+// The scene's derived quantities (the rods' volume, the box edge, the reach of a contact) are
+// finite, and the box is at most kMaxEdgeOverReach reaches wide (a box a million rods wide
+// holds no packing; its cell grid would be capped at 1024^3 cells). The key named is the one
+// that made them so.
+constexpr double kMaxEdgeOverReach = 1000;
+
+void check_scene_finite(scpack::init::RandomPackingSpec const& sc, double solid, double edge, double reach)
+{
+    if (!std::isfinite(solid) || !std::isfinite(reach))
+    {
+        // the rods as spheres (alpha 0): finite, then the length is at fault
+        double const d = std::max(sc.d_small, sc.d_large);
+        bool const spheres_finite = std::isfinite(double(sc.n) * scpack::geometry::sc_volume(d, 0.0));
+        if (spheres_finite)
+            fail("scene.alpha", sc.alpha, "the rods' length or total volume is not finite (l = alpha d)");
+        bool const small = sc.d_small >= sc.d_large;
+        fail(small ? "scene.d_small" : "scene.d_large", small ? sc.d_small : sc.d_large,
+             "the rods' total volume is not finite");
+    }
+    if (!std::isfinite(edge) || !(edge <= kMaxEdgeOverReach * reach))
+    {
+        std::ostringstream os;
+        os << "the box edge (rods' volume / phi)^(1/3) = " << edge << " is not finite or more than "
+           << kMaxEdgeOverReach << " times a contact's reach l_max + d_max + skin = " << reach
+           << ": too dilute to be a packing";
+        fail("scene.phi", sc.phi, os.str());
+    }
+}
+
+} // namespace
+
 void validate_settings(Settings const& s)
 {
     auto const& sc = s.scene;
@@ -106,6 +140,9 @@ void validate_settings(Settings const& s)
     double const l_max = sc.alpha * d_max;
     double const skin = p.skin > 0 ? double(p.skin) : scpack::minimize::kSmallSkin; // automatic: at least 0.3
     double const reach = l_max + d_max + skin;
+    // Each value may be in range and the scene still not: alpha = 1e308 made the rods' volume
+    // inf, phi = 4.9e-324 the box edge (written: box/edge = inf, positions and phi NaN).
+    check_scene_finite(sc, solid, edge, reach);
     if (!(0.5 * edge > reach))
     {
         std::ostringstream os;

@@ -51,13 +51,12 @@ int main(int argc, char** argv)
     bound_openmp_spinning(argv);
     CLI::App app{"sc_jam: a jammed packing of soft spherocylinders by FIRE minimisation, from a JSON config to an "
                  "HDF5 file. With no config, a small built-in default scene."};
-    std::string config_path, output, backend, resume, from, protocols, targets;
+    std::string config_path, output, backend, resume, from, protocols, targets, max_steps;
     int threads = -1;
-    long long max_steps = 0;
     bool quiet = false, json_summary = false, print_default = false, print_reference = false;
     app.set_version_flag("--version", std::string("sc_jam ") + scpack::version);
     app.add_option("config", config_path, "JSON config (missing keys take their defaults)");
-    app.add_option("-o,--output", output, "output HDF5 file (overrides output.path)");
+    CLI::Option* output_opt = app.add_option("-o,--output", output, "output HDF5 file (overrides output.path)");
     app.add_option("-b,--backend", backend, "backend: " + backend_names() + " (overrides execution.backend)");
     CLI::Option* threads_opt = app.add_option("-t,--threads", threads,
                    "OpenMP threads (overrides execution.threads; 0: OMP_NUM_THREADS, else the core count). "
@@ -158,6 +157,8 @@ int main(int argc, char** argv)
             pc = parse_config("{}", "built-in default");
             pc.given = "{}";
         }
+        if (output_opt->count() > 0 && output.empty()) // as output.path = "" (it wrote packing.h5)
+            throw ConfigError("--output = \"\": must not be empty");
         if (!output.empty())
             pc.settings.output_path = output;
         if (!backend.empty())
@@ -169,7 +170,7 @@ int main(int argc, char** argv)
             pc.settings.threads = threads;
         }
         if (max_steps_opt->count() > 0)
-            pc.settings.set_params([&](auto& p) { p.max_steps = max_steps; });
+            pc.settings.set_params([&, n = parse_cli_integer("--max-steps", max_steps)](auto& p) { p.max_steps = n; });
         if (protocol_opt->count() > 0)
             pc.settings.protocol.run = parse_protocol_list(protocols, "--protocol");
         if (targets_opt->count() > 0)
