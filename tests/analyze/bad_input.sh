@@ -30,6 +30,11 @@ expect_bad "foreign HDF5 file" "foreign.h5: /: no 'format' root attribute" forei
 expect_bad "not HDF5" "text.h5: not an HDF5 file" text.h5
 expect_bad "empty folder" "empty: folder has no *.h5 file" empty
 expect_bad "missing path" "nothing.h5: no such file or folder" nothing.h5
+# issue 28 item 8: a FIFO and a loop of symbolic links, each with its own reason (both were
+# "no such file"); the FIFO is refused without being opened (no writer: it would wait)
+rm -f fifo.h5 loop_a.h5 loop_b.h5 && mkfifo fifo.h5 && ln -s loop_b.h5 loop_a.h5 && ln -s loop_a.h5 loop_b.h5
+expect_bad "FIFO" "fifo.h5: is a FIFO, not a regular file" fifo.h5
+expect_bad "loop of symbolic links" "loop_a.h5: a loop of symbolic links, no file" loop_a.h5
 expect_bad "checkpoint" "checkpoint.h5: /: a checkpoint" "$fx/bad/checkpoint.h5"
 expect_bad "format_version 2" "version2.h5: attribute format_version: 2" "$fx/bad/version2.h5"
 expect_bad "wrong shape" "bad_shape.h5: /contacts/force: shape (6, 2), expected (6, 3)" "$fx/bad/bad_shape.h5"

@@ -245,6 +245,23 @@ std::vector<Case> cases(std::uint64_t seed)
     add_edit("edge_vector", both, "/box/edge", "box edge a vector (2)", [](hid_t f) { put(f, "/box/edge", {5, 5}, {2}); });
     add_edit("strain_inf", both, "/box/shear_strain", "Inf box shear strain",
              [](hid_t f) { put(f, "/box/shear_strain", {inf}, {}); }, "fp");
+    // rods that do not fit their box (the minimum image): the run failed with exit 1
+    add_edit("length_huge", both, l, l + " 1e300 (longer than the box)", [=](hid_t f) { poke(f, l, 1, 1e300); }, "f");
+    add_edit("diam_huge", both, d, d + " 1e300 (wider than the box)", [=](hid_t f) { poke(f, d, 0, 1e300); }, "f");
+    add_edit("edge_tiny", both, "/box/edge", "box edge 1e-300", [](hid_t f) { put(f, "/box/edge", {1e-300}, {}); }, "f");
+    add_edit("strain_huge", both, "/box/shear_strain", "box shear strain 1e300",
+             [](hid_t f) { put(f, "/box/shear_strain", {1e300}, {}); }, "f");
+    // 2e8 rods declared in a small file (chunks never written read as zeros): refused before
+    // anything is allocated (it took 20 s and 4.7 GB)
+    add_edit("rods_declared", both, pos, pos + " declared (2e8, 3) in a small file", [=](hid_t f) {
+        del(f, pos);
+        hsize_t dims[2] = {200000000, 3}, chunk[2] = {65536, 3};
+        Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose, "space");
+        Handle plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "plist");
+        h5::check(H5Pset_chunk(plist, 2, chunk), "chunk");
+        Handle ds(H5Dcreate2(f, pos.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, plist, H5P_DEFAULT), H5Dclose,
+                  "create " + pos);
+    });
     // the stored config (the packing's for --from, the checkpoint's for --resume)
     add_edit("config_missing", both, "/config/resolved", "no /config/resolved", [](hid_t f) { del(f, "/config/resolved"); }, "f");
     add_edit("config_not_json", both, "/config/resolved", "/config/resolved not JSON",

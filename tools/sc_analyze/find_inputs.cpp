@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "../sc_jam/atomic_file.hpp"
+
 namespace scanalyze
 {
 
@@ -27,8 +29,10 @@ Inputs find_inputs(std::vector<std::string> const& paths)
         }
         else if (fs::exists(p, ec))
             in.files.push_back(fs::path(p).lexically_normal().string());
-        else
+        else if (std::string const why = scjam::not_regular_file(p); why == "no such file")
             in.problems.push_back(p + ": no such file or folder");
+        else
+            in.problems.push_back(p + ": " + why); // a loop of symbolic links
     }
     std::sort(in.files.begin(), in.files.end());
     in.files.erase(std::unique(in.files.begin(), in.files.end()), in.files.end());

@@ -203,9 +203,8 @@ std::optional<HessianModuli> read_hessian(Reader const& r)
 PackingFile read_packing_file(std::string const& path)
 {
     h5::quiet();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-        throw ReadError(path + ": no such file");
+    if (std::string const why = scjam::not_regular_file(path); !why.empty())
+        throw ReadError(path + ": " + why); // a FIFO was "no such file"
     try
     {
         h5::probe(path); // a damaged file that would crash or hang HDF5 stops here

@@ -49,6 +49,11 @@ class Reader
                 fail(name, "not a number array");
             if (!want_float && cls != H5T_INTEGER)
                 fail(name, "expected integers");
+            double elements = 1;
+            for (auto d : h5::shape(f_, name))
+                elements *= double(d);
+            if (std::string const why = h5::oversized(f_, elements, double(sizeof(T))); !why.empty())
+                fail(name, why); // before anything is allocated
             v = h5::read<T>(f_, name, &dims);
         }
         catch (h5::Error const& e)

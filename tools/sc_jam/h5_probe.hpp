@@ -35,6 +35,8 @@ inline double probe_seconds = 20;
 namespace detail
 {
 
+inline double probe_max_bytes = 0; // the child's bound on one read (max_dataset_bytes of the file)
+
 // Everything in one attribute or dataset, read as the readers read it; errors are ignored
 // (the reader reports them), only a crash or a hang counts.
 inline void probe_read(hid_t type, hid_t space, auto const& read)
@@ -44,6 +46,8 @@ inline void probe_read(hid_t type, hid_t space, auto const& read)
         return;
     if (H5Tget_class(type) == H5T_STRING && H5Tis_variable_str(type) > 0)
     {
+        if (!(double(n) * double(sizeof(char*)) <= probe_max_bytes))
+            return;
         Handle t = vlen_string_type();
         std::vector<char*> p(std::size_t(n), nullptr);
         if (read(hid_t(t), p.data()) >= 0)
@@ -55,7 +59,8 @@ inline void probe_read(hid_t type, hid_t space, auto const& read)
     if (mem < 0)
         return;
     std::size_t const size = H5Tget_size(mem);
-    if (size > 0 && std::size_t(n) <= (std::size_t(1) << 34) / size) // larger: the reader's allocation fails first
+    // larger than the file can hold (h5util.hpp, oversized): the reader refuses it unread
+    if (size > 0 && probe_max_bytes > 0 && double(n) * double(size) <= probe_max_bytes)
     {
         std::vector<unsigned char> buf(std::size_t(n) * size);
         read(mem, buf.data()); // (variable-length members of other types are left for the process' end)
@@ -103,6 +108,9 @@ inline void probe_object(hid_t o)
     hid_t const f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (f >= 0)
     {
+        hsize_t file_bytes = 0;
+        H5Fget_filesize(f, &file_bytes);
+        probe_max_bytes = max_dataset_bytes(double(file_bytes));
         probe_object(f);
         // the info type differs between HDF5 1.10 and 1.12 (H5L_info_t, H5L_info2_t): deduced
         H5L_iterate_t const visit = [](hid_t g, char const* name, auto const* info, void*) -> herr_t {

@@ -28,11 +28,8 @@ class Reader
         : path_(std::move(path))
     {
         quiet();
-        std::error_code ec;
-        if (!std::filesystem::exists(path_, ec))
-            throw Error(path_ + ": no such file");
-        if (!std::filesystem::is_regular_file(path_, ec))
-            throw Error(path_ + ": not a regular file");
+        if (std::string const why = not_regular_file(path_); !why.empty())
+            throw Error(path_ + ": " + why);
         probe(path_); // a file that crashes or hangs HDF5 stops here (h5_probe.hpp)
         if (H5Fis_hdf5(path_.c_str()) <= 0)
             throw Error(path_ + ": not an HDF5 file (or truncated before its superblock)");
@@ -159,6 +156,11 @@ class Reader
             ok = want[k] == any_size || (long long)dims[k] == want[k];
         if (!ok)
             fail(name, "shape " + text_of(dims) + ", expected " + text_of(want));
+        double elements = 1;
+        for (auto d : dims)
+            elements *= double(d);
+        if (std::string const why = oversized(f_, elements, double(sizeof(T))); !why.empty())
+            fail(name, why);
         try
         {
             return read<T>(f_, name);

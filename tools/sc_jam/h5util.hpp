@@ -4,6 +4,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
@@ -238,12 +239,44 @@ inline std::vector<hsize_t> shape(hid_t loc, std::string const& path)
     return dims;
 }
 
+// The most bytes a dataset of a file of `file_bytes` may take in memory: what an uncompressed
+// file holds, times 16 for another writer's compression or narrower types, plus 1 MiB, and
+// never more than 16 GiB. A dataset declared larger is refused before anything is allocated:
+// an 830 KB file declaring 2e8 rods took 20 s and 4.7 GB to refuse.
+inline double max_dataset_bytes(double file_bytes)
+{
+    return std::min(16.0 * file_bytes + double(1 << 20), 16.0 * double(1ull << 30));
+}
+
+// Why a dataset of `elements` elements of `element_bytes` each in the file of `loc` cannot be
+// read into memory, or "" when it can.
+inline std::string oversized(hid_t loc, double elements, double element_bytes)
+{
+    hsize_t file_bytes = 0;
+    hid_t const f = H5Iget_file_id(loc);
+    if (f >= 0)
+    {
+        H5Fget_filesize(f, &file_bytes);
+        H5Fclose(f);
+    }
+    double const bytes = elements * element_bytes, limit = max_dataset_bytes(double(file_bytes));
+    if (bytes <= limit)
+        return "";
+    return "declares " + std::to_string((unsigned long long)elements) + " elements (" +
+           std::to_string((unsigned long long)bytes) + " bytes), more than a file of " +
+           std::to_string((unsigned long long)file_bytes) + " bytes can hold (at most " +
+           std::to_string((unsigned long long)limit) + ")";
+}
+
 template <class T> std::vector<T> read(hid_t loc, std::string const& path, std::vector<hsize_t>* dims_out = nullptr)
 {
     std::vector<hsize_t> const dims = shape(loc, path);
+    double elements = 1;
     hsize_t n = 1;
     for (auto d : dims)
-        n *= d;
+        n *= d, elements *= double(d);
+    if (std::string const why = oversized(loc, elements, double(sizeof(T))); !why.empty())
+        throw Error(path + ": " + why);
     std::vector<T> v(n);
     Handle ds(H5Dopen2(loc, path.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + path);
     if (n > 0)

@@ -1,7 +1,9 @@
 #include "input.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "h5_reader.hpp"
 
@@ -67,6 +69,32 @@ void read_rods(h5::Reader const& r, scpack::Packing<double>& p)
     if (!(p.box.edge > 0))
         r.fail("/box/edge", std::to_string(p.box.edge) + ", not > 0");
     p.box.strain = r.real("/box/shear_strain");
+    // the minimum image (each pair meets through one image) without the skin: a packing whose
+    // rods do not fit its box (huge lengths or diameters, a tiny edge, a huge strain) is not
+    // one sc_jam wrote, and the run it was given to failed with exit 1
+    double l_max = 0, d_max = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        l_max = std::max(l_max, p.length[i]), d_max = std::max(d_max, p.diam[i]);
+    double const reach = l_max + d_max;
+    if (!(reach < p.box.max_min_image_reach()))
+    {
+        std::ostringstream os;
+        os << "rods of length " << l_max << " and diameter " << d_max << " do not fit a box of edge " << p.box.edge
+           << " and strain " << p.box.strain
+           << " (the minimum image needs l_max + d_max below half the edge / sqrt(1 + strain^2))";
+        std::string const why = os.str();
+        // the one out of line: a rod far longer or wider than the typical one, else the strain
+        // beyond 1 (a shear protocol strains the box by far less), else the edge
+        auto median = [](std::vector<double> v) {
+            std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+            return v[v.size() / 2];
+        };
+        double const typical = median(p.length) + median(p.diam);
+        bool const rods_at_fault = !std::isfinite(reach) || reach > 10 * typical;
+        r.fail(rods_at_fault ? (l_max > d_max ? "/particles/length" : "/particles/diameter")
+                             : (std::abs(p.box.strain) > 1 ? "/box/shear_strain" : "/box/edge"),
+               why);
+    }
 }
 
 long long at_least(h5::Reader const& r, std::string const& name, long long lo)
