@@ -16,8 +16,10 @@ Ctrl-C stops a run at its next check window (KeyboardInterrupt).
 
 from __future__ import annotations
 
+import errno
 import json
 import os
+import stat
 import warnings
 
 from .errors import ScpackError
@@ -72,12 +74,38 @@ def _config_text(config) -> tuple[str, str]:
         return json.dumps(config), "config"
     if isinstance(config, (str, os.PathLike)):
         path = os.fspath(config)
-        try:
-            with open(path, encoding="utf-8") as f:
-                return f.read(), path
-        except OSError as e:
-            raise ValueError(f"{path}: cannot read the config file ({e.strerror})") from None
+        return _read_config_file(path), path
     raise TypeError(f"config: a dict, a path to a JSON file or None, not {type(config).__name__}")
+
+
+MAX_CONFIG_BYTES = 4 << 20  # as sc_jam (tools/sc_jam/config.hpp, kMaxConfigBytes)
+
+
+def _read_config_file(path: str) -> str:
+    """A config file's text: a regular file of at most MAX_CONFIG_BYTES, checked on the opened
+    file before it is read (/dev/zero was read until memory ran out, a FIFO until its writer
+    closed it; opened without blocking, it is refused at once)."""
+    try:
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    except OSError as e:
+        why = "a loop of symbolic links" if e.errno == errno.ELOOP else e.strerror
+        raise ValueError(f"{path}: cannot read the config file ({why})") from None
+    with os.fdopen(fd, "rb") as f:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            what = ("a directory" if stat.S_ISDIR(st.st_mode) else "a character device" if stat.S_ISCHR(st.st_mode)
+                    else "a FIFO" if stat.S_ISFIFO(st.st_mode) else "not a regular file")
+            raise ValueError(f"{path}: the config is {what}, not a regular file")
+        if st.st_size > MAX_CONFIG_BYTES:
+            raise ValueError(f"{path}: the config file is {st.st_size} bytes, more than the {MAX_CONFIG_BYTES} a "
+                             "config may have")
+        data = f.read(MAX_CONFIG_BYTES + 1)
+    if len(data) > MAX_CONFIG_BYTES:
+        raise ValueError(f"{path}: the config file is more than the {MAX_CONFIG_BYTES} bytes a config may have")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise ValueError(f"{path}: the config file is not UTF-8 text ({e})") from None
 
 
 def _protocols(protocols) -> str:

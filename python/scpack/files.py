@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import errno
 import json
 import os
 import signal
+import stat
 import time
 
 import h5py
@@ -22,10 +24,9 @@ def load(path):
     a missing dataset or a wrong shape.
     """
     p = os.fspath(path)
-    if not os.path.exists(p):
-        raise ScpackError(f"{p}: no such file")
-    if os.path.isdir(p):
-        raise ScpackError(f"{p}: a folder, not a file")
+    why = _not_regular(p)
+    if why:
+        raise ScpackError(f"{p}: {why}")
     if h5py.is_hdf5(p):
         return _load_hdf5(p)
     with open(p, "rb") as f:
@@ -44,14 +45,69 @@ def load(path):
                       "not a packing file of sc_jam or the output of sc_analyze")
 
 
+def _not_regular(p: str) -> str:
+    """Why `p` is not a regular file to read, or "" (symbolic links followed): a FIFO would
+    block h5py.is_hdf5 and open() for ever, waiting for a writer (as tools/sc_jam/atomic_file.hpp,
+    not_regular_file)."""
+    try:
+        mode = os.stat(p).st_mode
+    except FileNotFoundError:
+        return "no such file"
+    except OSError as e:
+        if e.errno == errno.ELOOP:
+            return "a loop of symbolic links, no file"
+        if e.errno == errno.ENOTDIR:
+            return "no such file"
+        return e.strerror or str(e)
+    if stat.S_ISREG(mode):
+        return ""
+    if stat.S_ISDIR(mode):
+        return "a folder, not a file"
+    what = ("a character device" if stat.S_ISCHR(mode) else "a block device" if stat.S_ISBLK(mode)
+            else "a FIFO" if stat.S_ISFIFO(mode) else "a socket" if stat.S_ISSOCK(mode) else "something else")
+    return f"is {what}, not a regular file"
+
+
+def max_dataset_bytes(file_bytes: int) -> float:
+    """The most bytes one dataset of a file of `file_bytes` may take in memory (as sc_jam's
+    h5util.hpp): 16 times the file plus 1 MiB, at most 16 GiB. A dataset declared larger is
+    refused unread (an 830 KB file declaring 2e8 rods ended in numpy's MemoryError)."""
+    return min(16.0 * file_bytes + (1 << 20), 16.0 * (1 << 30))
+
+
+def _declared_bytes(obj) -> float:
+    n = 1.0
+    for d in obj.shape or ():
+        n *= float(d)
+    return n * float(obj.dtype.itemsize)
+
+
+def _check_sizes(p: str, f: h5py.File):
+    """Every dataset's declared size against the file's (before any is read)."""
+    limit = max_dataset_bytes(os.path.getsize(p))
+    found = []
+
+    def visit(name, obj):
+        if isinstance(obj, h5py.Dataset) and obj.shape is not None and _declared_bytes(obj) > limit:
+            found.append((name, obj))
+            return True  # stops the walk
+        return None
+    f.visititems(visit)
+    if found:
+        name, obj = found[0]
+        raise ScpackError(f"{p}: /{name}: declares shape {obj.shape} ({_declared_bytes(obj):.0f} bytes), more than "
+                          f"a file of {os.path.getsize(p)} bytes can hold (at most {limit:.0f})")
+
+
 def _read_all(p: str):
     """Read every attribute and dataset of the file, as load and its checks would."""
+    limit = max_dataset_bytes(os.path.getsize(p))
     with h5py.File(p, "r") as f:
         def visit(_name, obj):
             for key in obj.attrs:
                 obj.attrs[key]
-            if isinstance(obj, h5py.Dataset):
-                obj[()]
+            if isinstance(obj, h5py.Dataset) and (obj.shape is None or _declared_bytes(obj) <= limit):
+                obj[()]  # larger: _check_sizes refuses it unread
         for key in f.attrs:
             f.attrs[key]
         f.visititems(visit)
@@ -100,6 +156,7 @@ def _load_hdf5(p: str):
     # header (tests/tools/fuzz_python.py found them)
     with f:
         try:
+            _check_sizes(p, f)
             return _read_packing(p, f)
         except (OSError, KeyError, ValueError, TypeError, RuntimeError) as e:
             raise ScpackError(f"{p}: cannot be read, a damaged file ({type(e).__name__}: {e})") from None

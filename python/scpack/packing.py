@@ -81,7 +81,11 @@ class Packing:
         if self._source is None:
             raise ScpackError(f"{self.path}: save: only a packing from scpack.jam or scpack.respond has a run to "
                               "write (this one is already its file)")
-        self._source.save(os.fspath(path))
+        target = os.fspath(path)
+        try:
+            self._source.save(target)
+        except (RuntimeError, OSError) as e:  # the core's write error (a full disk, a bad name)
+            raise ScpackError(f"{target}: cannot write: {e}") from None
 
     def __repr__(self):
         where = repr(self.path) if self.path is not None else "(in memory)"

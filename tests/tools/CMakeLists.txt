@@ -154,6 +154,15 @@ add_test(NAME sc_jam_faults
   COMMAND bash ${tools_src}/faults.sh $<TARGET_FILE:sc_jam> $<TARGET_FILE:sc_analyze> $<TARGET_FILE:sc_jam_h5_compare> ${work}/faults)
 set_tests_properties(sc_jam_faults PROPERTIES LABELS tools TIMEOUT 120)
 
+# hostile inputs beside the config table: deep JSON, config files that are devices, FIFOs or
+# too large, -o "", --max-steps out of range, names over NAME_MAX, stale temporary files
+add_test(NAME sc_jam_hostile_inputs COMMAND bash ${tools_src}/hostile_inputs.sh $<TARGET_FILE:sc_jam> ${work}/hostile_inputs)
+set_tests_properties(sc_jam_hostile_inputs PROPERTIES LABELS tools TIMEOUT 120)
+# the same for Python: FIFOs, loops of links, 2e8 rods declared, config devices, save() on a full disk
+add_test(NAME python_hostile_inputs
+  COMMAND bash ${tools_src}/python_hostile_inputs.sh $<TARGET_FILE:sc_jam> ${work}/python_hostile_inputs)
+set_tests_properties(python_hostile_inputs PROPERTIES LABELS python TIMEOUT 180 SKIP_RETURN_CODE 77 ENVIRONMENT "OMP_NUM_THREADS=1")
+
 # hostile files for every reader (--from, --resume, sc_analyze): the bad-input table
 add_executable(sc_jam_hostile_files hostile_files.cpp)
 target_link_libraries(sc_jam_hostile_files PRIVATE sc_jam_front)
