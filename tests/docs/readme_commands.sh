@@ -69,7 +69,8 @@ for b in "$work"/blocks/*; do
     output.*)
       missing=$(grep -v -E '^  steps [0-9]+, ' "$b" | grep -v -x -F -f "$work/last.out" || true)
       [ -z "$missing" ] || fail "README's output block $name shows lines the command did not print:
-$missing"
+$missing
+(a change of the code changed the default scene's packing: paste the summary above into README.md)"
       echo "== output ($name): the lines the README shows were printed"
       ;;
     *) fail "block $name: no rule for <!-- ci: $kind --> with language '$lang'" ;;
