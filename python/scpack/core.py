@@ -38,8 +38,8 @@ def _core():
     """The compiled module, imported on first use so that load/export/render work without it."""
     global _core_module
     if _core_module is None:
-        # libgomp reads its spin setting once, as it loads: bound it as sc_jam does (README,
-        # "sc_jam"), unless the caller chose; a run's numbers do not depend on it
+        # libgomp reads its spin setting once, as it loads: bound it as sc_jam does (docs/sc_jam.md,
+        # Threads), unless the caller chose; a run's numbers do not depend on it
         if "GOMP_SPINCOUNT" not in os.environ and "OMP_WAIT_POLICY" not in os.environ:
             os.environ["GOMP_SPINCOUNT"] = "1000"
         try:

@@ -2,7 +2,7 @@
 
 Every group of the file becomes a `Record` keyed by its dataset names, with its HDF5
 attributes in ``.attrs``: ``p.observables.z``, ``p.run.attrs['status']``,
-``p.response.shear.mu``. The layout is the top-level README's "HDF5 layout"; nothing is
+``p.response.shear.mu``. The layout is docs/file_format.md; nothing is
 renamed, so a dataset's path in the file is its path here. On top of that, the numbers a user
 asks for first (centres, axes, diameters, lengths, the box matrix, per-rod contact counts and
 end contacts) are properties of `Packing`.

@@ -1,6 +1,6 @@
 // sc_jam's configuration: the table of keys (config_keys.cpp) drives parsing, the default
-// config, its documentation (--print-default-config, --help) and the README's reference
-// table; the checks are in config_checks.cpp.
+// config, its documentation (--print-default-config, --help) and the reference table of
+// docs/config_reference.md; the checks are in config_checks.cpp.
 
 #include <algorithm>
 #include <limits>

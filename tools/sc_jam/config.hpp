@@ -37,7 +37,7 @@ ParsedConfig parse_config(std::string const& text, std::string const& origin);
 // The complete default config; with_doc adds a "_doc" object to each section.
 std::string default_config(bool with_doc);
 
-// A markdown table of every key (for the README), and the --help epilog.
+// A markdown table of every key (docs/config_reference.md), and the --help epilog.
 std::string config_reference_markdown();
 std::string config_reference_text();
 

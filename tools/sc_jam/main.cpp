@@ -1,4 +1,4 @@
-// sc_jam: JSON config in, one HDF5 packing out (README.md, "sc_jam").
+// sc_jam: JSON config in, one HDF5 packing out (docs/sc_jam.md).
 //
 //   sc_jam [CONFIG.json] [--output FILE] [--backend NAME] [--threads N] [--max-steps N] [--quiet] [--json]
 //   sc_jam --resume CHECKPOINT [--output FILE] [--backend NAME] [--threads N] [--max-steps N]
