@@ -9,6 +9,7 @@
 // dt=, dtmax=, etol=, rtol=, ekin=, skin=, seed=, check=; lanes= (CUDA: threads per rod in the
 // neighbour build, 0 = auto, 1 = one thread per rod), fuse=0|1 (CUDA: reduction and FIRE decision in one kernel),
 // tfe=0|1 (CUDA: for_each through Thrust's for_each_n instead of one thread per index),
+// seg=0|1 (omp: the host list build from sub-segment cells, default 1; 0: the device passes),
 // cull=0|1 (skip stencil cells that cannot hold a neighbour), tip=0|1 (reject a neighbour
 // candidate by its centre's distance from the backbone before the exact distance), sort=0|1
 // (rods in cell order on the device; default automatic, from 1024 rods); converge only:
@@ -105,6 +106,7 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
     auto const t_setup = clock::now();
     minimize::Minimizer<Backend, Real, Policy> m(be, packing, prm);
     m.set_cell_culling(o.num("cull", 1) != 0);
+    m.set_segment_cells(o.num("seg", 1) != 0);
     m.set_tip_prefilter(o.num("tip", 1) != 0);
     if (o.kv.count("sort")) // default: automatic (cell order from Minimizer::kSortMinRods rods)
         m.set_rod_order(o.num("sort", 0) != 0 ? decltype(m)::RodOrder::cell_sorted : decltype(m)::RodOrder::as_given);
@@ -124,13 +126,13 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
         auto const c = m.contacts();
         std::printf("{\"mode\":\"steps\",\"backend\":\"%s\",\"device\":\"%s\",\"threads\":%d,\"group\":%d,"
                     "\"precision\":\"%s\",\"n\":%d,\"alpha\":%g,\"phi\":%g,\"box\":%g,\"grid\":%d,\"steps\":%lld,"
-                    "\"lanes\":%d,\"fuse\":%d,\"tfe\":%d,\"cull\":%d,\"tip\":%d,\"sorted\":%d,\"skin\":%g,\"seconds\":%.6g,\"steps_per_s\":%.6g,\"us_per_step\":%.4g,\"pair_evals_per_s\":%.6g,"
+                    "\"lanes\":%d,\"fuse\":%d,\"tfe\":%d,\"cull\":%d,\"tip\":%d,\"seg\":%d,\"sorted\":%d,\"skin\":%g,\"seconds\":%.6g,\"steps_per_s\":%.6g,\"us_per_step\":%.4g,\"pair_evals_per_s\":%.6g,"
                     "\"list_entries\":%lld,\"contacts\":%zu,\"rebuilds\":%lld,\"rebuilds_timed\":%lld,"
                     "\"e_per_n\":%.6e,\"max_force\":%.3e,\"device_gb\":%.3f}\n",
                     Backend::name().c_str(), be.device().c_str(), be.threads(), group, prec, spec.n, spec.alpha,
                     spec.phi, double(m.box().edge), m.grid().n[0], timed, int(o.num("lanes", 0)), int(o.num("fuse", 1)),
-                    int(o.num("tfe", 0)), int(o.num("cull", 1)), int(o.num("tip", 1)), int(m.cell_sorted_layout()),
-                    double(m.params().skin), secs, double(timed) / secs,
+                    int(o.num("tfe", 0)), int(o.num("cull", 1)), int(o.num("tip", 1)), int(o.num("seg", 1)),
+                    int(m.cell_sorted_layout()), double(m.params().skin), secs, double(timed) / secs,
                     secs / double(timed) * 1e6, 0.5 * double(entries + entries1) * double(timed) / secs, entries,
                     c.size(), m.rebuilds(), m.rebuilds() - rebuilds0, double(fs1.energy) / spec.n, std::sqrt(double(fs1.max_force2)), mem);
     }
@@ -157,6 +159,7 @@ int run(std::string const& mode, init::RandomPackingSpec const& spec, long long 
             later = std::make_unique<M>(make_backend(), cur->packing(), prm_s); // read before the reset
             cur = later.get();
             cur->set_cell_culling(o.num("cull", 1) != 0);
+            cur->set_segment_cells(o.num("seg", 1) != 0);
             cur->set_tip_prefilter(o.num("tip", 1) != 0);
             auto const rs = cur->minimize();
             auto const os = observables::compute_observables(cur->packing(), cur->contacts(), 1.0);

@@ -56,7 +56,7 @@ set(SCPACK_BACKEND_TESTS
   test_rule_dispatch.cpp
 )
 # Backend tests that need Eigen (the fits): host compilers only (omp, thrust-omp).
-set(host_only_srcs test_moduli.cpp test_hessian_response.cpp test_zero_modes.cpp)
+set(host_only_srcs test_moduli.cpp test_hessian_response.cpp test_zero_modes.cpp test_segment_cells.cpp)
 include(${PROJECT_SOURCE_DIR}/cmake/scpack_eigen.cmake)
 
 foreach(src IN LISTS SCPACK_CORE_TESTS)

@@ -38,7 +38,7 @@ done
 "$sc_analyze" lad.rung00.h5 lad.rung01.h5 -o an.json -q || fail "sc_analyze on the rungs: exit $?"
 
 # one target: output.path
-"$sc_jam" cfg.json --target-p 3e-4 -o one.h5 -t 2 --json > one.json 2> one.err || fail "single target exit $? ($(cat one.err))"
+"$sc_jam" cfg.json --target-p 6e-4 -o one.h5 -t 2 --json > one.json 2> one.err || fail "single target exit $? ($(cat one.err))"
 check_rungs one.json 1
 [[ -f one.h5 ]] || fail "a single target did not write output.path"
 

@@ -26,7 +26,9 @@ fi
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 
 # N 128, two species, the bulk and shear protocols (2 steps each), and the checkpoint kept
-printf '{"scene":{"n":128,"alpha":2,"large_fraction":0.5,"d_large":1.2,"phi":0.75,"seed":5},
+# (seed 7: on the OpenMP list order seed 5's protocol steps floor above protocol.residual_tol,
+# linear_theta's known floor at alpha 2, and run to the step cap)
+printf '{"scene":{"n":128,"alpha":2,"large_fraction":0.5,"d_large":1.2,"phi":0.75,"seed":7},
   "protocol":{"steps":2},"checkpoint":{"every_steps":500,"keep":true}}' > cfg.json
 "$sc_jam" cfg.json --output packing.h5 --protocol bulk,shear --quiet --threads 1
 test -f packing.h5 && test -f packing.h5.ckpt

@@ -106,7 +106,7 @@ def rotate_ez(q):  # q e_z q* by Hamilton products, written out
 axes_here = np.array([rotate_ez(q) for q in p.quaternion])
 ok(np.allclose(axes_here, p.axis, atol=1e-12), "axis equals q e_z q* (and the file's particles/axis)")
 ok(np.allclose(scpack.packing.axis_of(p.quaternion), axes_here, atol=1e-12), "axis_of(quaternion) = q e_z q*")
-ok(p.config_resolved.scene.n == 128 and p.config_given.scene.seed == 5, "config given and resolved parsed")
+ok(p.config_resolved.scene.n == 128 and p.config_given.scene.seed == 7, "config given and resolved parsed")
 m = p.moduli()
 ok(all(k in m for k in ("K", "K_err", "K_s", "mu", "mu_s")) and m["K"] > 0 and m["mu"] > 0, "moduli K, mu from response/")
 ok(p.response.bulk.strain.shape == (3,) and p.response.shear.sigma.shape == (3,), "response series (start + 2 steps)")

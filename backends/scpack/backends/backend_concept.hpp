@@ -14,6 +14,10 @@
 // for_each_grouped_reduce_then, transform_reduce_then) take functors with a richer interface
 // (kernels/pair_forces.hpp, core/tile.hpp); their use in Minimizer checks them.
 // Every functor a backend runs must be trivially copyable: it is copied to the device by value.
+// Optional: `static constexpr bool host_segment_lists = true` makes the Verlet list build on the
+// host from sub-segment cells (neighbor/segment_cells.hpp; the OpenMP backend) instead of by the
+// device passes (the Thrust backend, CUDA or OpenMP system): the same neighbours, in ascending
+// order instead of stencil order. Both evaluate the full list (every pair from both sides).
 
 #include <concepts>
 #include <cstddef>

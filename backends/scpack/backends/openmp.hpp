@@ -25,6 +25,10 @@ class OpenMP
     // threads <= 0: OpenMP's default (OMP_NUM_THREADS or the core count)
     explicit OpenMP(int threads = 0) : threads_(threads > 0 ? threads : omp_get_max_threads()) {}
 
+    // Neighbour lists are built on the host from sub-segment cells (neighbor/segment_cells.hpp),
+    // not by the device passes.
+    static constexpr bool host_segment_lists = true;
+
     static std::string name() { return "omp"; }
     std::string device() const { return "cpu (" + std::to_string(threads_) + " OpenMP threads)"; }
     int threads() const { return threads_; }

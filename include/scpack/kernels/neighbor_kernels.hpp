@@ -25,6 +25,7 @@
 #include "scpack/core/views.hpp"
 #include "scpack/geometry/segment_distance.hpp"
 #include "scpack/neighbor/cell_grid.hpp"
+#include "scpack/neighbor/within_skin.hpp"
 
 namespace scpack::kernels
 {
@@ -113,26 +114,8 @@ template <class Real> struct BuildVerlet
     // Whether j is within d_ij + skin of rod i (backbone distance, exact geometry).
     SCPACK_HD bool near(Vec3<Real> const& xi, Vec3<Real> const& ui, Real hi, Real di, int j) const
     {
-        Vec3<Real> const r0 = grid.box.min_image(xi - pos[j]);
-        Real const hj = half_len[j];
-        Real const cut = Real(0.5) * (di + diam[j]) + skin;
-        Real const reach = hi + hj + cut;
-        if (norm2(r0) >= reach * reach)
-            return false;
-        // Every point of j's backbone is within h_j of j's centre, so if the centre is at
-        // least h_j + cut from i's backbone, no point of j is within cut (triangle
-        // inequality). The point-segment distance costs a third of the segment-segment one
-        // and rejects most of the pairs the centre test lets through (59% at alpha 10 near
-        // jamming). The factor 1.0002 keeps the test exact under round-off: what it rejects
-        // is at least 1e-4 (h_j + cut) beyond the cut, so the list is the same without it.
-        if (tip_prefilter)
-        {
-            Real const tip_reach = hj + cut;
-            if (geometry::point_segment_dist2(r0, ui, hi) >= tip_reach * tip_reach * Real(1.0002))
-                return false;
-        }
-        auto const ca = geometry::closest_points_exact(r0, ui, hi, axis[j], hj);
-        return ca.dist2 < cut * cut;
+        return neighbor::within_skin(grid.box, xi, ui, hi, di, pos[j], axis[j], half_len[j], diam[j], skin,
+                                     tip_prefilter);
     }
 
     template <class Tile> SCPACK_HD void operator()(int i, Tile const& tile) const

@@ -246,6 +246,13 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
         list_.set_tip_prefilter(on);
         refresh_forces();
     }
+    // The OpenMP backend's host build from sub-segment cells (on by default there; no effect
+    // on the device backends): off builds by the device passes, to compare and measure.
+    void set_segment_cells(bool on)
+    {
+        list_.set_segment_cells(on);
+        refresh_forces();
+    }
 
     // Continue from a saved state (checkpoint) bit-exactly: the arrays are uploaded as saved
     // (no wrapping, renormalisation or axial projection, which are not idempotent to the last

@@ -19,9 +19,16 @@
 #include "scpack/kernels/neighbor_kernels.hpp"
 #include "scpack/neighbor/capture_generation.hpp"
 #include "scpack/neighbor/cell_grid.hpp"
+#include "scpack/neighbor/segment_cells.hpp"
 
 namespace scpack::neighbor
 {
+
+// A backend that sets `static constexpr bool host_segment_lists = true` (the OpenMP one) builds
+// its lists on the host from sub-segment cells (segment_cells.hpp); the others run the device
+// passes of kernels/neighbor_kernels.hpp (rod-centre cells). Both give the same set per rod.
+template <class Backend>
+inline constexpr bool uses_segment_cells = requires { requires Backend::host_segment_lists; };
 
 template <class Backend, class Real> class VerletList
 {
@@ -67,6 +74,8 @@ template <class Backend, class Real> class VerletList
                        "scpack::Minimizer: neighbour lists too large for 32-bit indices (N x list capacity)");
         be.resize(nbr_count_, n_);
         be.resize(nbr_list_, n_ * std::size_t(nbr_cap_));
+        if constexpr (uses_segment_cells<Backend>)
+            segments_.setup(box, h_max_, d_max_, skin_);
         generation_.advance();
     }
 
@@ -131,6 +140,12 @@ template <class Backend, class Real> class VerletList
     }
     void build(Backend const& be, ParticleView<Real> const& p)
     {
+        if constexpr (uses_segment_cells<Backend>)
+            if (segment_cells_)
+            {
+                build_from_segments(be, p);
+                return;
+            }
         be.for_each(n_, bin_pass(be, p));
         be.for_each(std::size_t(cells_) * std::size_t(cell_cap_), sort_pass(be));
         be.for_each_tiled(n_, build_lanes_, build_pass(be, p));
@@ -169,14 +184,42 @@ template <class Backend, class Real> class VerletList
         tip_prefilter_ = on;
         generation_.advance();
     }
+    // Where the backend builds on the host: off runs the device passes instead (the same set
+    // per rod, in stencil-scan order), to compare the two and measure the saving.
+    void set_segment_cells(bool on)
+    {
+        segment_cells_ = on;
+        generation_.advance();
+    }
+    bool segment_cells() const { return uses_segment_cells<Backend> && segment_cells_; }
 
   private:
+    // The host build; as BuildVerlet, only when a rebuild is flagged, and it sets the skin
+    // test's reference positions.
+    void build_from_segments(Backend const& be, ParticleView<Real> const& p)
+    {
+        int* flags = be.data(flags_);
+        if (!(flags[0] & REBUILD_NEEDED))
+            return;
+        if (!segments_.build(p, n_, be.threads(), be.data(nbr_count_), be.data(nbr_list_), nbr_cap_, tip_prefilter_))
+            flags[0] |= int(NEIGHBOR_OVERFLOW);
+        Vec3<Real>* rp = be.data(ref_pos_);
+        Vec3<Real>* ra = be.data(ref_axis_);
+        for (std::size_t i = 0; i < n_; ++i)
+        {
+            rp[i] = p.pos[i];
+            ra[i] = p.axis[i];
+        }
+    }
+
     std::size_t n_ = 0;
     Real h_max_ = 0, d_max_ = 0, skin_ = 0;
     CellGrid<Real> grid_{};
     int cells_ = 0, cell_cap_ = 0, nbr_cap_ = 0, build_lanes_ = 1;
     bool cull_cells_ = true;
     bool tip_prefilter_ = true;
+    bool segment_cells_ = true;
+    SegmentCells<Real> segments_; // used where uses_segment_cells<Backend>
     CaptureGeneration generation_; // unique in the process (capture_generation.hpp)
     DVec<int> cell_count_, cell_binned_, cell_slots_, nbr_count_, nbr_list_, flags_;
     DVec<Vec3<Real>> ref_pos_, ref_axis_;
