@@ -12,17 +12,8 @@ namespace scanalyze
 namespace
 {
 
-// The j with dz_group_edge(j) <= dz < dz_group_edge(j + 1), for dz > 0 (the edges decide, as
-// in omega_bin).
-int dz_group(double dz)
-{
-    int j = int(std::floor(std::log10(dz) * dz_groups_per_decade));
-    while (dz < dz_group_edge(j))
-        --j;
-    while (dz >= dz_group_edge(j + 1))
-        ++j;
-    return j;
-}
+// The j with dz_group_edge(j) <= dz < dz_group_edge(j + 1), for dz > 0.
+int dz_group(double dz) { return log_bin(dz, dz_groups_per_decade); }
 
 // Why a packing's spectrum is not averaged ("" when it is).
 std::string unusable(SpectrumStats const& s)
@@ -75,7 +66,7 @@ void average(DosGroup& g, std::vector<PackingStats> const& ps, int first, int bi
 
 } // namespace
 
-double dz_group_edge(int j) { return std::pow(10.0, double(j) / dz_groups_per_decade); }
+double dz_group_edge(int j) { return log_edge(j, dz_groups_per_decade); }
 
 DensityOfStates density_of_states(std::vector<PackingStats> const& ps)
 {

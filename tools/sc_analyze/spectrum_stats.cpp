@@ -5,19 +5,22 @@
 namespace scanalyze
 {
 
-double omega_edge(int k) { return std::pow(10.0, double(k) / omega_bins_per_decade); }
+double log_edge(int k, int per_decade) { return std::pow(10.0, double(k) / per_decade); }
 
-int omega_bin(double omega)
+int log_bin(double x, int per_decade)
 {
-    // the logarithm guesses; the comparisons with the edges as written decide, so that a mode
+    // the logarithm guesses; the comparisons with the edges as written decide, so that a value
     // on an edge falls in the bin the JSON's edges say
-    int k = int(std::floor(std::log10(omega) * omega_bins_per_decade));
-    while (omega < omega_edge(k))
+    int k = int(std::floor(std::log10(x) * per_decade));
+    while (x < log_edge(k, per_decade))
         --k;
-    while (omega >= omega_edge(k + 1))
+    while (x >= log_edge(k + 1, per_decade))
         ++k;
     return k;
 }
+
+double omega_edge(int k) { return log_edge(k, omega_bins_per_decade); }
+int omega_bin(double omega) { return log_bin(omega, omega_bins_per_decade); }
 
 SpectrumStats spectrum_stats(SpectrumData const& s)
 {

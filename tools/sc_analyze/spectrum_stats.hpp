@@ -15,6 +15,10 @@ namespace scanalyze
 // Fixed edges on decades, not fitted to the data, so that every packing, group and analysis
 // shares them; only the bins the data reach are written.
 inline constexpr int omega_bins_per_decade = 10;
+// Bins of per_decade to a decade: bin k is [log_edge(k), log_edge(k + 1)), log_edge(k) =
+// 10^(k / per_decade); log_bin(x) is the k that holds x > 0 (the edges as computed decide).
+double log_edge(int k, int per_decade);
+int log_bin(double x, int per_decade);
 double omega_edge(int k);
 int omega_bin(double omega); // the k with omega_edge(k) <= omega < omega_edge(k + 1); omega > 0
 
