@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "../sc_jam/atomic_file.hpp"
+#include "../sc_jam/command_line.hpp"
 #include "alpha_fits.hpp"
 #include "collapses.hpp"
 #include "density_of_states.hpp"
@@ -92,8 +93,7 @@ int main(int argc, char** argv)
     }
 
     Analysis a;
-    for (int k = 0; k < argc; ++k)
-        a.command_line += (k ? " " : "") + std::string(argv[k]);
+    a.command_line = scjam::command_line_of(argc, argv);
     a.inputs = paths;
     a.include_unconverged = include_unconverged;
 

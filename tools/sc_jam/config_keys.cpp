@@ -2,12 +2,11 @@
 
 #include "config_keys.hpp"
 
-#include <climits>
-#include <limits>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "json_integer.hpp"
 #include "scpack/geometry/near_parallel_rule_name.hpp"
 
 namespace scjam::config_detail
@@ -30,7 +29,6 @@ char const* type_name(Type t)
     }
     return "?";
 }
-
 
 // protocol.run: "bulk", "shear", "hessian", "spectrum", comma-separated, each once ("" none).
 std::string protocols_string(ProtocolList const& v)
@@ -168,21 +166,6 @@ bool parse_policy(std::string const& s, FirePolicy& p)
             return true;
         }
     return false;
-}
-
-
-// An integer key's value in its field's type, refused (naming the key and the value as given)
-// where it does not fit: a plain cast would wrap 2^32 + 512 to 512.
-template <class T> T integer_in_range(json const& v, char const* sec, char const* name)
-{
-    using Limits = std::numeric_limits<T>;
-    bool const huge = v.is_number_unsigned() && v.get<unsigned long long>() > (unsigned long long)LLONG_MAX;
-    long long const x = huge ? 0 : v.get<long long>();
-    if (huge || x < static_cast<long long>(Limits::min()) || x > static_cast<long long>(Limits::max()))
-        throw ConfigError(std::string(sec) + "." + name + " = " + v.dump() + ": out of range (an integer in [" +
-                          std::to_string(static_cast<long long>(Limits::min())) + ", " +
-                          std::to_string(static_cast<long long>(Limits::max())) + "])");
-    return static_cast<T>(x);
 }
 
 #define REAL(SEC, NAME, DOC, FIELD)                                                                              \

@@ -6,17 +6,10 @@
 //   sc_jam --from PACKING.h5 --protocol bulk,shear --output RESPONSE.h5 [CONFIG.json]
 //   sc_jam --print-default-config
 //
-// Exit codes: 0 converged and written; 3 written, status not converged (not_converged,
-// stalled, unjammed); 1 run failed (diverged: nothing written; or an I/O error); 2 bad
-// command line or config (nothing written). With protocols: 3 also when a protocol step did
-// not converge. 130 (SIGINT) or 143 (SIGTERM), 128 + the signal: interrupted. During the jam
-// the run stops at the next check window (run.check_interval steps), writes the checkpoint
-// there (checkpoint.path or <output>.ckpt, even with checkpoint.every_steps = 0; a second
-// signal cannot cut that write short) and no packing: `sc_jam --resume CHECKPOINT` ends with
-// the packing an uninterrupted run writes, bit for bit. During the protocols (--protocol, or
-// --from) it stops at their next check window with nothing written: they keep no checkpoint
-// and must be run again. A signal after the last check window (the work done, only the file
-// left to write) does not stop the write: the usual file and exit code, and a note on stderr.
+// Exit codes: 0 converged and written; 3 written, not converged (or a protocol step not
+// converged); 1 run failed; 2 bad command line or config (nothing written); 130 / 143 interrupted
+// by SIGINT / SIGTERM: the jam leaves a checkpoint that --resume ends bit for bit as an
+// uninterrupted run, the protocols leave nothing (docs/sc_jam.md has the whole story).
 // A signal ignored when sc_jam starts (SIGINT in a script's background job) stays ignored.
 
 #include <pthread.h>
@@ -33,6 +26,7 @@
 #include <CLI/CLI.hpp>
 
 #include "backends.hpp"
+#include "command_line.hpp"
 #include "config.hpp"
 #include "h5util.hpp"
 #include "input.hpp"
@@ -103,9 +97,7 @@ int main(int argc, char** argv)
         return 0;
     }
 
-    std::string command_line;
-    for (int i = 0; i < argc; ++i)
-        command_line += (i ? " " : "") + std::string(argv[i]);
+    std::string const command_line = command_line_of(argc, argv);
 
     ParsedConfig pc;
     Checkpoint ckpt;

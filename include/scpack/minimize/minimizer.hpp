@@ -234,25 +234,12 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     long long rebuilds() const { return list_.rebuilds(be_); }
 
     // Skip stencil cells that cannot hold a neighbour; reject candidates by their centre's
-    // distance from the backbone before the exact distance (both default, both exact:
-    // kernels/neighbor_kernels.hpp). Off only to measure the saving.
-    void set_cell_culling(bool on)
-    {
-        list_.set_cell_culling(on);
-        refresh_forces(); // the list as the new setting builds it
-    }
-    void set_tip_prefilter(bool on)
-    {
-        list_.set_tip_prefilter(on);
-        refresh_forces();
-    }
-    // The OpenMP backend's host build from sub-segment cells (on by default there; no effect
-    // on the device backends): off builds by the device passes, to compare and measure.
-    void set_segment_cells(bool on)
-    {
-        list_.set_segment_cells(on);
-        refresh_forces();
-    }
+    // distance from the backbone before the exact distance; on the OpenMP backend, build from
+    // sub-segment cells (no effect elsewhere). All default, all exact (the same neighbours):
+    // off only to compare and measure. The list is rebuilt as the new setting builds it.
+    void set_cell_culling(bool on) { set_list_option(&neighbor::VerletList<Backend, Real>::set_cell_culling, on); }
+    void set_tip_prefilter(bool on) { set_list_option(&neighbor::VerletList<Backend, Real>::set_tip_prefilter, on); }
+    void set_segment_cells(bool on) { set_list_option(&neighbor::VerletList<Backend, Real>::set_segment_cells, on); }
 
     // Continue from a saved state (checkpoint) bit-exactly: the arrays are uploaded as saved
     // (no wrapping, renormalisation or axial projection, which are not idempotent to the last
@@ -319,6 +306,11 @@ template <class Backend, class Real = double, class Policy = Fire<Real>> class M
     Real pair_reach() const { return extent_.reach_without_skin() + prm_.skin; }
 
   private:
+    template <class Set> void set_list_option(Set set, bool on)
+    {
+        (list_.*set)(on);
+        refresh_forces();
+    }
     // Record why the run ends; true, for `return ends(...)` in the stopping rules.
     static bool ends(MinimizeResult& res, Status s, std::string message)
     {
